@@ -1,0 +1,4 @@
+# calibrate: Vp/Vs stiffnesses, virtual lab tests, NLopt fit; drives the solver through solver/api.hpp.
+file(GLOB MDEM_CALIBRATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(mdem_calibrate STATIC ${MDEM_CALIBRATE_SOURCES})
+target_link_libraries(mdem_calibrate PUBLIC mdem_solver mdem_structures PRIVATE NLopt::nlopt)

@@ -1,0 +1,22 @@
+// Micro-parameters of one division (paper §2(1), eq. 3–7), SI units.
+#pragma once
+#include <string>
+
+namespace mdem::solver {
+
+struct Material {
+  double density = 2400.0;          // bulk density ρ of the medium [kg/m3]
+  double packing_fraction = 0.9069; // φ: discs get density ρ/φ so the assembly weighs ρ·t per area
+  double kn_contact = 0.0;          // element (contact) normal stiffness k_n,e [N/m]
+  double ks_contact = 0.0;          // element tangential stiffness k_s,e [N/m]
+  double kn_pore = 0.0;             // pore-spring normal stiffness k_n,p [N/m]
+  double ks_pore = 0.0;             // pore-spring tangential stiffness k_s,p [N/m]
+  double alpha = 1.05;              // bonding range, eq. 3: bond when (r_i + r_j)·α > D_ij,0
+  double beta = 1.0005;             // critical strain, eq. 6: break when D_ij > β·L_ij
+  double cohesion = 0.0;            // C of eq. 7 [N]
+  double pore_friction = 0.5;       // μ of eq. 7, also friction of cracked pore-springs
+  double contact_friction = 0.5;    // μ_c: Coulomb limit of element springs |F_t| ≤ μ_c·F_n
+  double dashpot_ratio = 0.0;       // relative-velocity dashpots as a fraction of critical, per spring
+};
+
+}  // namespace mdem::solver
