@@ -1,0 +1,78 @@
+// Everything the solver needs to run: geometry, materials, loads and settings (SI units).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/assembly.hpp"
+#include "solver/material.hpp"
+
+namespace mdem::solver {
+
+// A motion sampled at a fixed step: acceleration, velocity and displacement consistent
+// with each other (records/ integrates and baseline-corrects). After the end: a = 0,
+// v and u hold their last values.
+struct SampledMotion {
+  double dt = 0.0;
+  std::vector<double> acc, vel, disp;
+  bool empty() const { return acc.empty(); }
+  double acc_at(double t) const { return sample(acc, t, false); }
+  double vel_at(double t) const { return sample(vel, t, true); }
+  double disp_at(double t) const { return sample(disp, t, true); }
+
+ private:
+  double sample(const std::vector<double>& v, double t, bool hold) const {
+    if (v.empty() || dt <= 0.0 || t < 0.0) return 0.0;
+    const double s = t / dt;
+    const auto k = static_cast<std::size_t>(s);
+    if (k + 1 >= v.size()) return hold ? v.back() : 0.0;
+    const double w = s - static_cast<double>(k);
+    return v[k] * (1.0 - w) + v[k + 1] * w;
+  }
+};
+
+// Where a ground motion enters (paper §2(4)): prescribed motion of the `ground` supports,
+// or an inertial body force −m·a_g(t) on every free element (eq. 8–9).
+enum class MotionApply : uint8_t { none, support, body };
+
+struct GroundMotion {
+  MotionApply apply = MotionApply::none;
+  SampledMotion x, z;
+};
+
+// Motion of one support group.
+struct SupportMotion {
+  enum class Kind : uint8_t { fixed, ground, constant_velocity } kind = Kind::fixed;
+  double vx = 0.0, vz = 0.0;  // constant_velocity [m/s]
+};
+
+struct Loads {
+  double gravity = 9.80665;             // g [m/s²], along −z; 0 switches it off
+  double gravity_ramp = 0.0;            // time over which gravity rises linearly to g [s]
+  GroundMotion ground;
+  std::vector<SupportMotion> supports;  // per support group (index g−1); missing → fixed
+};
+
+struct Settings {
+  double duration = 0.1;             // simulated time [s]
+  double dt = 0.0;                   // 0: automatic (eq. 11 and spring–mass limit)
+  double dt_safety = 0.5;            // fraction of the spring–mass limit sqrt(m/Σk)
+  double dt_factor = 1.0;            // multiplies the chosen Δt (testing; > 1 is unsafe)
+  double damping_ratio = 0.0;        // C_i = 2ζω m_i, D_i = 2ζω I_i (eq. 1–2)
+  double damping_frequency = 5.0;    // ω = 2π·f of that mass-proportional damping [Hz]
+  double skin = 0.0;                 // Verlet skin [m]; 0: 0.2 × smallest radius
+  int threads = 1;
+  uint64_t seed = 1;
+  double bounds_margin = 10.0;       // watchdog: discs may leave the initial box by this × its size
+};
+
+struct Model {
+  std::string name;
+  std::string scenario_text;          // the input, copied to run.h5 /meta
+  Assembly assembly;
+  std::vector<Material> materials;    // one per division (assembly.division_names)
+  Loads loads;
+  Settings settings;
+};
+
+}  // namespace mdem::solver

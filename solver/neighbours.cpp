@@ -1,0 +1,95 @@
+// Cell list and Verlet pairs (see neighbours.hpp).
+#include "solver/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mdem::solver {
+
+void CellGrid::pairs_within(const Discs& d, double scale, double extra,
+                            std::vector<int32_t>& out_i, std::vector<int32_t>& out_j) {
+  out_i.clear();
+  out_j.clear();
+  const std::size_t n = d.size();
+  if (n < 2) return;
+  double xmin = d.x[0], xmax = d.x[0], zmin = d.z[0], zmax = d.z[0], rmax = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    xmin = std::min(xmin, d.x[k]); xmax = std::max(xmax, d.x[k]);
+    zmin = std::min(zmin, d.z[k]); zmax = std::max(zmax, d.z[k]);
+    rmax = std::max(rmax, d.radius[k]);
+  }
+  const double cell = std::max(2.0 * rmax * scale + extra, 1e-12);
+  // Cap the grid at ~4 cells per disc so a scattered model cannot exhaust memory.
+  const double max_cells = 4.0 * static_cast<double>(n) + 16.0;
+  double size = cell;
+  auto cells_x = [&](double s) { return std::floor((xmax - xmin) / s) + 1.0; };
+  auto cells_z = [&](double s) { return std::floor((zmax - zmin) / s) + 1.0; };
+  while (cells_x(size) * cells_z(size) > max_cells) size *= 1.5;
+  const int nx = static_cast<int>(cells_x(size));
+  const int nz = static_cast<int>(cells_z(size));
+  const std::size_t ncell = static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz);
+
+  // Counting sort of discs into cells; items in each cell stay in index order.
+  cell_start_.assign(ncell + 1, 0);
+  cell_of_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int cx = std::min(nx - 1, static_cast<int>((d.x[k] - xmin) / size));
+    const int cz = std::min(nz - 1, static_cast<int>((d.z[k] - zmin) / size));
+    cell_of_[k] = cz * nx + cx;
+    ++cell_start_[static_cast<std::size_t>(cell_of_[k]) + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    scratch_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) cell_items_[static_cast<std::size_t>(scratch_[cell_of_[k]]++)] = static_cast<int32_t>(k);
+  }
+
+  std::vector<int32_t>& found = scratch_;
+  for (std::size_t a = 0; a < n; ++a) {
+    const int c = cell_of_[a];
+    const int cx = c % nx, cz = c / nx;
+    found.clear();
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int zz = cz + dz;
+      if (zz < 0 || zz >= nz) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = cx + dx;
+        if (xx < 0 || xx >= nx) continue;
+        const std::size_t cc = static_cast<std::size_t>(zz) * nx + xx;
+        for (int32_t s = cell_start_[cc]; s < cell_start_[cc + 1]; ++s) {
+          const int32_t b = cell_items_[static_cast<std::size_t>(s)];
+          if (static_cast<std::size_t>(b) <= a) continue;
+          const double rx = d.x[b] - d.x[a], rz = d.z[b] - d.z[a];
+          const double reach = (d.radius[a] + d.radius[b]) * scale + extra;
+          if (rx * rx + rz * rz < reach * reach) found.push_back(b);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    for (int32_t b : found) {
+      out_i.push_back(static_cast<int32_t>(a));
+      out_j.push_back(b);
+    }
+  }
+}
+
+void build_incidence(std::size_t discs, const std::vector<int32_t>& pi, const std::vector<int32_t>& pj,
+                     Incidence& out) {
+  out.offset.assign(discs + 1, 0);
+  const std::size_t m = pi.size();
+  for (std::size_t p = 0; p < m; ++p) {
+    ++out.offset[static_cast<std::size_t>(pi[p]) + 1];
+    ++out.offset[static_cast<std::size_t>(pj[p]) + 1];
+  }
+  for (std::size_t k = 0; k < discs; ++k) out.offset[k + 1] += out.offset[k];
+  out.entry.resize(2 * m);
+  std::vector<int64_t> fill(out.offset.begin(), out.offset.end() - 1);
+  // Pairs are visited in index order, so each disc's entries are sorted by pair index.
+  for (std::size_t p = 0; p < m; ++p) {
+    out.entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(pi[p])]++)] = static_cast<int32_t>(2 * p);
+    out.entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(pj[p])]++)] = static_cast<int32_t>(2 * p + 1);
+  }
+}
+
+}  // namespace mdem::solver

@@ -1,0 +1,27 @@
+// Neighbour search: a cell list builds the Verlet list of pairs closer than r_i + r_j + skin;
+// the list is rebuilt only when some disc has moved more than half the skin since the last build.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "solver/state.hpp"
+
+namespace mdem::solver {
+
+class CellGrid {
+ public:
+  // Pairs (i < j) with |x_i − x_j| < (r_i + r_j)·scale + extra, sorted by (i, j), appended to out_i/out_j.
+  // Reuses its buffers, so repeated builds allocate only when the model grows denser.
+  void pairs_within(const Discs& d, double scale, double extra,
+                    std::vector<int32_t>& out_i, std::vector<int32_t>& out_j);
+
+ private:
+  std::vector<int32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<int32_t> scratch_;
+};
+
+// Builds per-disc incidence (CSR) of pairs given as (i, j) arrays; entries ordered by pair index.
+void build_incidence(std::size_t discs, const std::vector<int32_t>& pi, const std::vector<int32_t>& pj,
+                     Incidence& out);
+
+}  // namespace mdem::solver

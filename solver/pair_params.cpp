@@ -1,0 +1,46 @@
+// Parameter table per division pair (see pair_params.hpp).
+#include "solver/pair_params.hpp"
+
+#include <algorithm>
+
+namespace mdem::solver {
+namespace {
+
+double series(double a, double b) { return (a + b) > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+
+}  // namespace
+
+PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints) {
+  PairTable table;
+  const int d = static_cast<int>(materials.size());
+  table.divisions = d;
+  table.rows.resize(static_cast<std::size_t>(d * d));
+  for (int a = 0; a < d; ++a) {
+    for (int b = 0; b < d; ++b) {
+      const Material& ma = materials[a];
+      const Material& mb = materials[b];
+      PairParams p{};
+      p.kn_contact = a == b ? ma.kn_contact : series(ma.kn_contact, mb.kn_contact);
+      p.ks_contact = a == b ? ma.ks_contact : series(ma.ks_contact, mb.ks_contact);
+      p.contact_friction = std::min(ma.contact_friction, mb.contact_friction);
+      p.kn_pore = std::min(ma.kn_pore, mb.kn_pore);
+      p.ks_pore = std::min(ma.ks_pore, mb.ks_pore);
+      p.beta = std::min(ma.beta, mb.beta);
+      p.cohesion = std::min(ma.cohesion, mb.cohesion);
+      p.pore_friction = std::min(ma.pore_friction, mb.pore_friction);
+      p.dashpot_ratio = std::max(ma.dashpot_ratio, mb.dashpot_ratio);
+      p.alpha = std::min(ma.alpha, mb.alpha);
+      p.bonded = a == b;
+      table.rows[static_cast<std::size_t>(a * d + b)] = p;
+    }
+  }
+  for (const Joint& j : joints) {
+    if (j.a < 0 || j.b < 0 || j.a >= d || j.b >= d) continue;
+    const bool bonded = j.kind == JointKind::bonded;
+    table.rows[static_cast<std::size_t>(j.a * d + j.b)].bonded = bonded;
+    table.rows[static_cast<std::size_t>(j.b * d + j.a)].bonded = bonded;
+  }
+  return table;
+}
+
+}  // namespace mdem::solver

@@ -1,0 +1,32 @@
+// Parameters per pair of divisions, computed once (as YADE's Ip2 does), not per pair of discs.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "solver/assembly.hpp"
+#include "solver/material.hpp"
+
+namespace mdem::solver {
+
+// 88 bytes; the table has D² rows, D = number of divisions (a handful).
+struct PairParams {
+  double kn_pore, ks_pore, kn_contact, ks_contact;
+  double beta, cohesion, pore_friction, contact_friction;
+  double dashpot_ratio;
+  double alpha;  // bonding range of eq. 3 for this pair
+  bool bonded;  // pore-springs may form across this pair (same division or a bonded joint)
+};
+
+struct PairTable {
+  int divisions = 0;
+  std::vector<PairParams> rows;  // rows[a·D + b], symmetric
+  const PairParams& at(int a, int b) const { return rows[static_cast<std::size_t>(a * divisions + b)]; }
+  uint16_t index(int a, int b) const { return static_cast<uint16_t>(a * divisions + b); }
+};
+
+// Same division: its own material. Different divisions: contacts combine the two element
+// springs in series (each disc contributes half the gap); a bonded joint takes the weaker
+// of the two materials' pore-spring parameters, one by one.
+PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints);
+
+}  // namespace mdem::solver

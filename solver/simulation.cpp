@@ -1,0 +1,607 @@
+// The MDEM step (paper Fig. 3), written out:
+//   half kick → drift (supports follow their prescribed motion) → neighbour update if a disc
+//   moved more than half the skin → pore-spring forces (per bond) → contact forces (per pair)
+//   → gather per disc in a fixed order + gravity + body load → half kick → watchdog → crack log.
+// Per-pair results are gathered per disc over a sorted incidence list, so the sums are
+// bit-identical for any thread count. The step allocates nothing (buffers are sized at
+// set-up; the Verlet list grows its capacity only if the packing gets denser).
+#include "solver/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "solver/laws/contact_spring.hpp"
+#include "solver/laws/pore_spring.hpp"
+#include "solver/neighbours.hpp"
+
+namespace mdem::solver {
+
+struct Simulation::Impl {
+  Model model;
+  Discs d;
+  Bonds b;
+  Contacts c;
+  PairTable table;
+  CellGrid grid;
+  Incidence bond_inc, contact_inc;
+  TimeStepChoice dt_choice;
+  double dt = 0.0, time = 0.0, skin = 0.0;
+  int64_t steps = 0, rebuilds = 0;
+  double interactions = 0.0;  // running sum of bonds + touching contacts per step
+  int threads = 1;
+  double gravity = 0.0, damping_c = 0.0;
+  std::vector<CrackEvent> cracks;
+  std::vector<std::array<int64_t, 2>> division_cracks;
+  int64_t cracks_tension = 0, cracks_shear = 0;
+  std::vector<int32_t> break_buffer;  // bonds broken in this step (capacity M: each breaks once)
+  std::atomic<int64_t> break_count{0};
+  std::string instability;
+  int ground_group = 0, platen_top = 0, platen_bottom = 0;
+  std::vector<int32_t> top_discs, left_discs, right_discs;
+  double width0 = 1.0;
+  double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
+  // Scratch for neighbour rebuilds (kept to avoid reallocation).
+  std::vector<int32_t> new_i, new_j;
+  std::vector<double> new_shear;
+
+  void setup();
+  void create_bonds();
+  void rebuild_contacts();
+  void prescribe_supports(double t_now, double t_next);
+  void compute_forces();
+  bool watchdog();
+  // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with
+  // no spring or contact cannot be unstable (free flight), so it counts only if it has one.
+  double step_fraction(int64_t k) const {
+    if (!std::isfinite(d.x[k]) || !std::isfinite(d.z[k]) || !std::isfinite(d.vx[k]) || !std::isfinite(d.vz[k]))
+      return 1e300;
+    const bool connected = bond_inc.offset[k + 1] > bond_inc.offset[k] || contact_inc.offset[k + 1] > contact_inc.offset[k];
+    if (!connected) return 0.0;
+    return std::max(std::abs(d.vx[k]), std::abs(d.vz[k])) * dt / d.radius[k];
+  }
+  double ground_acc_x(double t) const {
+    return model.loads.ground.x.empty() ? 0.0 : model.loads.ground.x.acc_at(t);
+  }
+  double gravity_at(double t) const {
+    const double ramp = model.loads.gravity_ramp;
+    return ramp > 0.0 && t < ramp ? gravity * t / ramp : gravity;
+  }
+};
+
+namespace {
+
+int group_named(const Assembly& a, const std::string& name) {
+  for (std::size_t k = 0; k < a.support_names.size(); ++k)
+    if (a.support_names[k] == name) return static_cast<int>(k + 1);
+  return 0;
+}
+
+}  // namespace
+
+void Simulation::Impl::setup() {
+  const Assembly& a = model.assembly;
+  const std::size_t n = a.size();
+  const double t = a.thickness;
+  threads = std::max(1, model.settings.threads);
+  gravity = model.loads.gravity;
+  damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
+
+  d.x = a.x; d.z = a.z; d.radius = a.radius; d.division = a.division; d.support = a.support;
+  d.x0 = a.x; d.z0 = a.z; d.x_ref = a.x; d.z_ref = a.z;
+  d.phi.assign(n, 0.0); d.vx.assign(n, 0.0); d.vz.assign(n, 0.0); d.omega.assign(n, 0.0);
+  d.fx.assign(n, 0.0); d.fz.assign(n, 0.0); d.moment.assign(n, 0.0);
+  d.mass.resize(n); d.inertia.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
+    const double rho_disc = m.density / m.packing_fraction;  // keeps the mass per area ρ·t
+    const double r = a.radius[k];
+    d.mass[k] = rho_disc * std::numbers::pi * r * r * t;
+    d.inertia[k] = 0.5 * d.mass[k] * r * r;
+    const bool free = a.support[k] == 0;
+    d.inv_mass[k] = free ? 1.0 / d.mass[k] : 0.0;
+    d.inv_inertia[k] = free ? 1.0 / d.inertia[k] : 0.0;
+  }
+  table = make_pair_table(model.materials, a.joints);
+
+  double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
+  for (double r : d.radius) { rmin = std::min(rmin, r); rmax = std::max(rmax, r); }
+  skin = model.settings.skin > 0.0 ? model.settings.skin : 0.2 * rmin;
+
+  create_bonds();
+  rebuild_contacts();
+  rebuilds = 0;
+  dt_choice = choose_time_step(d, b, c, table, model.settings);
+  dt = dt_choice.dt;
+  division_cracks.assign(a.division_names.size(), {0, 0});
+  break_buffer.assign(b.size(), 0);
+
+  ground_group = group_named(a, "ground");
+  platen_top = group_named(a, "platen_top");
+  platen_bottom = group_named(a, "platen_bottom");
+
+  // Reference discs for drift and lateral strain, chosen once from the initial geometry.
+  double zmax = -std::numeric_limits<double>::max(), zmin = std::numeric_limits<double>::max();
+  double xmin = zmin, xmax = zmax;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (d.support[k] != 0) continue;
+    zmax = std::max(zmax, d.z[k]); zmin = std::min(zmin, d.z[k]);
+    xmin = std::min(xmin, d.x[k]); xmax = std::max(xmax, d.x[k]);
+  }
+  const double zlo = zmin + 0.25 * (zmax - zmin), zhi = zmin + 0.75 * (zmax - zmin);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (d.support[k] != 0) continue;
+    const auto id = static_cast<int32_t>(k);
+    if (d.z[k] > zmax - 1.5 * rmax) top_discs.push_back(id);
+    if (d.z[k] >= zlo && d.z[k] <= zhi) {
+      if (d.x[k] < xmin + 1.5 * rmax) left_discs.push_back(id);
+      if (d.x[k] > xmax - 1.5 * rmax) right_discs.push_back(id);
+    }
+  }
+  width0 = std::max(xmax - xmin, 1e-12);
+  double bxmin = d.x.empty() ? 0 : d.x[0], bxmax = bxmin, bzmin = d.z.empty() ? 0 : d.z[0], bzmax = bzmin;
+  for (std::size_t k = 0; k < n; ++k) {
+    bxmin = std::min(bxmin, d.x[k]); bxmax = std::max(bxmax, d.x[k]);
+    bzmin = std::min(bzmin, d.z[k]); bzmax = std::max(bzmax, d.z[k]);
+  }
+  const double span = std::max({bxmax - bxmin, bzmax - bzmin, 1.0});  // at least 1 m
+  const double margin = model.settings.bounds_margin * span;
+  box_xmin = bxmin - margin; box_xmax = bxmax + margin;
+  box_zmin = bzmin - margin; box_zmax = bzmax + margin;
+
+  prescribe_supports(0.0, 0.0);
+  compute_forces();
+}
+
+// Eq. 3–5: a pore-spring between i and j of one division (or across a bonded joint)
+// when (r_i + r_j)·α > D_ij,0; its natural length is D_ij,0.
+void Simulation::Impl::create_bonds() {
+  double alpha_max = 1.0;
+  for (const PairParams& p : table.rows) alpha_max = std::max(alpha_max, p.alpha);
+  std::vector<int32_t> pi, pj;
+  grid.pairs_within(d, alpha_max, 0.0, pi, pj);
+  for (std::size_t p = 0; p < pi.size(); ++p) {
+    const int32_t i = pi[p], j = pj[p];
+    if (d.support[i] != 0 && d.support[i] == d.support[j]) continue;  // moves as one: never strained
+    const PairParams& pp = table.at(d.division[i], d.division[j]);
+    if (!pp.bonded) continue;
+    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
+    const double dist = std::sqrt(dx * dx + dz * dz);
+    if (!((d.radius[i] + d.radius[j]) * pp.alpha > dist)) continue;
+    b.i.push_back(i);
+    b.j.push_back(j);
+    b.rest_length.push_back(dist);
+    b.params.push_back(table.index(d.division[i], d.division[j]));
+    b.division.push_back(std::min(d.division[i], d.division[j]));
+  }
+  const std::size_t m = b.i.size();
+  b.shear_force.assign(m, 0.0);
+  b.state.assign(m, static_cast<uint8_t>(BondState::intact));
+  b.fx.assign(m, 0.0); b.fz.assign(m, 0.0); b.mi.assign(m, 0.0); b.mj.assign(m, 0.0);
+  b.normal_force.assign(m, 0.0);
+  build_incidence(d.size(), b.i, b.j, bond_inc);
+}
+
+// New Verlet list; tangential history carried over by (i, j) with a merge of two sorted lists.
+void Simulation::Impl::rebuild_contacts() {
+  grid.pairs_within(d, 1.0, skin, new_i, new_j);
+  // Two discs of one support group move as one and never need a contact.
+  std::size_t w = 0;
+  for (std::size_t p = 0; p < new_i.size(); ++p) {
+    if (d.support[new_i[p]] != 0 && d.support[new_i[p]] == d.support[new_j[p]]) continue;
+    new_i[w] = new_i[p]; new_j[w] = new_j[p]; ++w;
+  }
+  new_i.resize(w); new_j.resize(w);
+  new_shear.assign(w, 0.0);
+  std::size_t o = 0;
+  for (std::size_t p = 0; p < w; ++p) {
+    while (o < c.i.size() && (c.i[o] < new_i[p] || (c.i[o] == new_i[p] && c.j[o] < new_j[p]))) ++o;
+    if (o < c.i.size() && c.i[o] == new_i[p] && c.j[o] == new_j[p]) new_shear[p] = c.shear_force[o];
+  }
+  std::swap(c.i, new_i);
+  std::swap(c.j, new_j);
+  std::swap(c.shear_force, new_shear);
+  c.params.resize(w);
+  for (std::size_t p = 0; p < w; ++p) c.params[p] = table.index(d.division[c.i[p]], d.division[c.j[p]]);
+  c.fx.resize(w); c.fz.resize(w); c.mi.resize(w); c.mj.resize(w); c.normal_force.resize(w);
+  c.touching.resize(w);
+  build_incidence(d.size(), c.i, c.j, contact_inc);
+  for (std::size_t k = 0; k < d.size(); ++k) { d.x_ref[k] = d.x[k]; d.z_ref[k] = d.z[k]; }
+  ++rebuilds;
+}
+
+// Supports move as prescribed: their positions are set, not integrated, so they cannot drift.
+void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
+  const Loads& L = model.loads;
+  const std::size_t n = d.size();
+  const bool ground_moves = L.ground.apply == MotionApply::support;
+  const double ux = ground_moves ? L.ground.x.disp_at(t_next) : 0.0;
+  const double uz = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_next) : 0.0;
+  const double h = t_next - t_now;
+  const double ux0 = ground_moves ? L.ground.x.disp_at(t_now) : 0.0;
+  const double uz0 = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_now) : 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int g = d.support[k];
+    if (g == 0) continue;
+    SupportMotion sm;
+    if (static_cast<std::size_t>(g) <= L.supports.size()) sm = L.supports[static_cast<std::size_t>(g - 1)];
+    else if (g == ground_group) sm.kind = SupportMotion::Kind::ground;
+    double px = d.x0[k], pz = d.z0[k], vx = 0.0, vz = 0.0;
+    if (sm.kind == SupportMotion::Kind::ground) {
+      px += ux; pz += uz;
+      if (h > 0.0) { vx = (ux - ux0) / h; vz = (uz - uz0) / h; }
+    } else if (sm.kind == SupportMotion::Kind::constant_velocity) {
+      px += sm.vx * t_next; pz += sm.vz * t_next; vx = sm.vx; vz = sm.vz;
+    }
+    d.x[k] = px; d.z[k] = pz; d.vx[k] = vx; d.vz[k] = vz; d.omega[k] = 0.0; d.phi[k] = 0.0;
+  }
+}
+
+void Simulation::Impl::compute_forces() {
+  const double h = dt;
+  const int64_t m = static_cast<int64_t>(b.size());
+  const int64_t nc = static_cast<int64_t>(c.size());
+  const int64_t n = static_cast<int64_t>(d.size());
+  const double* X = d.x.data(); const double* Z = d.z.data();
+  const double* VX = d.vx.data(); const double* VZ = d.vz.data(); const double* W = d.omega.data();
+  const double* R = d.radius.data(); const double* MS = d.mass.data();
+  const PairParams* P = table.rows.data();
+  int64_t touching = 0;
+  const int64_t broken_before = break_count.load(std::memory_order_relaxed);
+
+#pragma omp parallel num_threads(threads)
+  {
+    // Pore-springs (eq. 3–7): normal + tangential, rotation included.
+#pragma omp for schedule(static)
+    for (int64_t q = 0; q < m; ++q) {
+      const int32_t i = b.i[q], j = b.j[q];
+      const PairParams& p = P[b.params[q]];
+      const auto state = static_cast<BondState>(b.state[q]);
+      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      const double dist = std::sqrt(dx * dx + dz * dz);
+      const double nx = dx / dist, nz = dz / dist;
+      const double rvx = VX[j] - VX[i], rvz = VZ[j] - VZ[i];
+      const double vn = rvx * nx + rvz * nz;
+      const double vt = -rvx * nz + rvz * nx - W[i] * R[i] - W[j] * R[j];
+      const laws::PoreSpringResult r =
+          laws::pore_spring(p, dist, b.rest_length[q], b.shear_force[q], p.ks_pore * vt * h, state);
+      double fn = r.normal, fs = r.shear;
+      if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || fn != 0.0)) {
+        const double mred = MS[i] * MS[j] / (MS[i] + MS[j]);
+        fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
+        fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
+        if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
+          const double limit = p.pore_friction * (-r.normal);
+          if (std::abs(fs) > limit) fs = std::copysign(limit, fs);
+        }
+      }
+      b.shear_force[q] = r.shear;
+      b.normal_force[q] = r.normal;
+      if (r.state != state) {
+        b.state[q] = static_cast<uint8_t>(r.state);
+        const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
+        break_buffer[static_cast<std::size_t>(slot)] = static_cast<int32_t>(q);
+      }
+      b.fx[q] = fn * nx - fs * nz;
+      b.fz[q] = fn * nz + fs * nx;
+      b.mi[q] = R[i] * fs;
+      b.mj[q] = R[j] * fs;
+    }
+
+    // Element springs while discs overlap, Coulomb slip, dashpots.
+#pragma omp for schedule(static) reduction(+ : touching)
+    for (int64_t q = 0; q < nc; ++q) {
+      const int32_t i = c.i[q], j = c.j[q];
+      const PairParams& p = P[c.params[q]];
+      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      const double dist2 = dx * dx + dz * dz;
+      const double reach = R[i] + R[j];
+      if (dist2 >= reach * reach) {
+        c.shear_force[q] = 0.0; c.normal_force[q] = 0.0; c.touching[q] = 0;
+        c.fx[q] = 0.0; c.fz[q] = 0.0; c.mi[q] = 0.0; c.mj[q] = 0.0;
+        continue;
+      }
+      ++touching;
+      const double dist = std::sqrt(dist2);
+      const double nx = dx / dist, nz = dz / dist;
+      const double rvx = VX[j] - VX[i], rvz = VZ[j] - VZ[i];
+      const double vn = rvx * nx + rvz * nz;
+      const double vt = -rvx * nz + rvz * nx - W[i] * R[i] - W[j] * R[j];
+      const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
+      double fn = -r.compression, fs = r.shear;
+      if (p.dashpot_ratio > 0.0) {
+        const double mred = MS[i] * MS[j] / (MS[i] + MS[j]);
+        fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
+        fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
+        // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
+        const double limit = p.contact_friction * r.compression;
+        if (std::abs(fs) > limit) fs = std::copysign(limit, fs);
+      }
+      c.shear_force[q] = r.shear;
+      c.normal_force[q] = r.compression;
+      c.touching[q] = 1;
+      c.fx[q] = fn * nx - fs * nz;
+      c.fz[q] = fn * nz + fs * nx;
+      c.mi[q] = R[i] * fs;
+      c.mj[q] = R[j] * fs;
+    }
+
+    // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
+    const double g = gravity_at(time);
+    const bool body = model.loads.ground.apply == MotionApply::body;
+    const double ax = body ? -ground_acc_x(time) : 0.0;
+    const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
+#pragma omp for schedule(static)
+    for (int64_t k = 0; k < n; ++k) {
+      double fx = 0.0, fz = 0.0, mo = 0.0;
+      for (int64_t e = bond_inc.offset[k]; e < bond_inc.offset[k + 1]; ++e) {
+        const int32_t code = bond_inc.entry[e];
+        const int32_t q = code >> 1;
+        if (code & 1) { fx -= b.fx[q]; fz -= b.fz[q]; mo += b.mj[q]; }
+        else { fx += b.fx[q]; fz += b.fz[q]; mo += b.mi[q]; }
+      }
+      for (int64_t e = contact_inc.offset[k]; e < contact_inc.offset[k + 1]; ++e) {
+        const int32_t code = contact_inc.entry[e];
+        const int32_t q = code >> 1;
+        if (code & 1) { fx -= c.fx[q]; fz -= c.fz[q]; mo += c.mj[q]; }
+        else { fx += c.fx[q]; fz += c.fz[q]; mo += c.mi[q]; }
+      }
+      if (d.support[k] == 0) {
+        fx += MS[k] * ax;
+        fz += MS[k] * (az - g);
+      }
+      d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = mo;
+    }
+  }
+  interactions += static_cast<double>(m + touching);
+
+  // Crack log: bonds that changed state this step, sorted so the order is thread-independent.
+  const int64_t broken_after = break_count.load(std::memory_order_relaxed);
+  if (broken_after > broken_before) {
+    auto first = break_buffer.begin() + broken_before, last = break_buffer.begin() + broken_after;
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it) {
+      const int32_t q = *it;
+      const uint8_t cause = b.state[static_cast<std::size_t>(q)];
+      const int32_t i = b.i[q], j = b.j[q];
+      cracks.push_back({time, q, cause, 0.5 * (d.x[i] + d.x[j]), 0.5 * (d.z[i] + d.z[j])});
+      auto& dc = division_cracks[static_cast<std::size_t>(b.division[q])];
+      if (cause == static_cast<uint8_t>(BondState::cracked_tension)) { ++dc[0]; ++cracks_tension; }
+      else { ++dc[1]; ++cracks_shear; }
+    }
+  }
+}
+
+// A disc that moves more than a quarter of its radius in one step, or a non-finite value,
+// means the explicit scheme has gone unstable; a disc far outside the model has escaped.
+bool Simulation::Impl::watchdog() {
+  const int64_t n = static_cast<int64_t>(d.size());
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : worst)
+  for (int64_t k = 0; k < n; ++k) {
+    worst = std::max(worst, step_fraction(k));
+  }
+  const bool check_box = steps % 256 == 0;
+  if (worst < 0.25 && !check_box) return true;
+  for (int64_t k = 0; k < n; ++k) {
+    const double s = step_fraction(k);
+    const bool bad_step = !(s < 0.25);
+    const bool outside = d.x[k] < box_xmin || d.x[k] > box_xmax || d.z[k] < box_zmin || d.z[k] > box_zmax;
+    if (!bad_step && !outside) continue;
+    std::ostringstream msg;
+    msg << "unstable at step " << steps << " (t = " << time << " s): disc " << k << " at (" << d.x[k] << ", "
+        << d.z[k] << ") m";
+    if (bad_step)
+      msg << " moved " << s << " of its radius in one step; dt = " << dt << " s (" << dt_choice.criterion
+          << ") is too large for the stiffness, or a load is far too strong: lower time_step.factor, "
+             "check the spring constants and the load";
+    else
+      msg << " left the model's bounds; check supports, loads and the load's units";
+    instability = msg.str();
+    return false;
+  }
+  return true;
+}
+
+Simulation::Simulation(Model model) : impl_(std::make_unique<Impl>()) {
+  impl_->model = std::move(model);
+  impl_->setup();
+}
+
+Simulation::~Simulation() = default;
+
+bool Simulation::step() {
+  Impl& s = *impl_;
+  if (!s.instability.empty()) return false;
+  Discs& d = s.d;
+  const double h = s.dt;
+  const int64_t n = static_cast<int64_t>(d.size());
+  const double c = s.damping_c;
+  const double half_skin2 = 0.25 * s.skin * s.skin;
+  int moved_far = 0;
+
+  // Half kick and drift of the free discs (velocity Verlet = central difference, eq. 1–2).
+#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(max : moved_far)
+  for (int64_t k = 0; k < n; ++k) {
+    if (d.support[k] != 0) continue;
+    d.vx[k] += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * d.vx[k]);
+    d.vz[k] += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * d.vz[k]);
+    d.omega[k] += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * d.omega[k]);
+    d.x[k] += h * d.vx[k];
+    d.z[k] += h * d.vz[k];
+    d.phi[k] += h * d.omega[k];
+    const double ex = d.x[k] - d.x_ref[k], ez = d.z[k] - d.z_ref[k];
+    if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+  }
+  s.prescribe_supports(s.time, s.time + h);
+  s.time = static_cast<double>(s.steps + 1) * h;  // no round-off accumulation over 10⁶ steps
+  ++s.steps;
+  if (!moved_far) {
+    // Supports move too; check them only when they are prescribed to move.
+    for (int64_t k = 0; k < n && !moved_far; ++k) {
+      if (d.support[k] == 0) continue;
+      const double ex = d.x[k] - d.x_ref[k], ez = d.z[k] - d.z_ref[k];
+      if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+    }
+  }
+  if (moved_far) s.rebuild_contacts();
+
+  s.compute_forces();
+
+  // Second half kick: damping taken semi-implicitly so it never overshoots.
+  const double shrink = 1.0 / (1.0 + 0.5 * h * c);
+#pragma omp parallel for schedule(static) num_threads(s.threads)
+  for (int64_t k = 0; k < n; ++k) {
+    if (d.support[k] != 0) continue;
+    d.vx[k] = (d.vx[k] + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
+    d.vz[k] = (d.vz[k] + 0.5 * h * d.fz[k] * d.inv_mass[k]) * shrink;
+    d.omega[k] = (d.omega[k] + 0.5 * h * d.moment[k] * d.inv_inertia[k]) * shrink;
+  }
+  return s.watchdog();
+}
+
+double Simulation::time() const { return impl_->time; }
+int64_t Simulation::steps() const { return impl_->steps; }
+double Simulation::dt() const { return impl_->dt; }
+const TimeStepChoice& Simulation::time_step() const { return impl_->dt_choice; }
+const Model& Simulation::model() const { return impl_->model; }
+const Discs& Simulation::discs() const { return impl_->d; }
+const Bonds& Simulation::bonds() const { return impl_->b; }
+const Contacts& Simulation::contacts() const { return impl_->c; }
+const PairTable& Simulation::pair_table() const { return impl_->table; }
+const std::vector<CrackEvent>& Simulation::cracks() const { return impl_->cracks; }
+const std::vector<std::array<int64_t, 2>>& Simulation::division_cracks() const { return impl_->division_cracks; }
+const std::string& Simulation::instability() const { return impl_->instability; }
+int64_t Simulation::neighbour_rebuilds() const { return impl_->rebuilds; }
+double Simulation::mean_interactions() const {
+  return impl_->steps > 0 ? impl_->interactions / static_cast<double>(impl_->steps + 1) : impl_->interactions;
+}
+
+Observables Simulation::observe() const {
+  const Impl& s = *impl_;
+  const Discs& d = s.d;
+  Observables o;
+  o.time = s.time;
+  const GroundMotion& gm = s.model.loads.ground;
+  o.ground_acceleration = s.ground_acc_x(s.time);
+  o.ground_displacement = gm.apply == MotionApply::support && !gm.x.empty() ? gm.x.disp_at(s.time) : 0.0;
+  double ke = 0.0;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    if (d.support[k] == 0)
+      ke += 0.5 * d.mass[k] * (d.vx[k] * d.vx[k] + d.vz[k] * d.vz[k]) + 0.5 * d.inertia[k] * d.omega[k] * d.omega[k];
+    if (s.ground_group != 0 && d.support[k] == s.ground_group) o.base_shear += d.fx[k];
+    if (s.platen_top != 0 && d.support[k] == s.platen_top) o.platen_force += d.fz[k];
+  }
+  o.kinetic_energy = ke;
+  if (!s.top_discs.empty()) {
+    double sum = 0.0;
+    for (int32_t k : s.top_discs) sum += d.x[k] - d.x0[k];
+    o.top_displacement = sum / static_cast<double>(s.top_discs.size()) - o.ground_displacement;
+  }
+  if (!s.left_discs.empty() && !s.right_discs.empty()) {
+    double l = 0.0, r = 0.0;
+    for (int32_t k : s.left_discs) l += d.x[k] - d.x0[k];
+    for (int32_t k : s.right_discs) r += d.x[k] - d.x0[k];
+    o.lateral_strain = (r / static_cast<double>(s.right_discs.size()) - l / static_cast<double>(s.left_discs.size())) / s.width0;
+  }
+  auto group_dz = [&](int g) {
+    for (std::size_t k = 0; k < d.size(); ++k)
+      if (d.support[k] == g) return d.z0[k] - d.z[k];
+    return 0.0;
+  };
+  if (s.platen_top != 0) o.platen_displacement = group_dz(s.platen_top) - (s.platen_bottom ? group_dz(s.platen_bottom) : 0.0);
+  // Strain energy: ½k·δ² in the normal springs, F_t²/(2k_s) in the tangential ones.
+  double se = 0.0;
+  for (std::size_t q = 0; q < s.b.size(); ++q) {
+    const PairParams& p = s.table.rows[s.b.params[q]];
+    const double fn = s.b.normal_force[q], fs = s.b.shear_force[q];
+    if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
+    if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
+  }
+  for (std::size_t q = 0; q < s.c.size(); ++q) {
+    if (!s.c.touching[q]) continue;
+    const PairParams& p = s.table.rows[s.c.params[q]];
+    const double fn = s.c.normal_force[q], fs = s.c.shear_force[q];
+    if (p.kn_contact > 0.0) se += 0.5 * fn * fn / p.kn_contact;
+    if (p.ks_contact > 0.0) se += 0.5 * fs * fs / p.ks_contact;
+  }
+  o.strain_energy = se;
+  o.cracks_tension = s.cracks_tension;
+  o.cracks_shear = s.cracks_shear;
+  return o;
+}
+
+TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& c, const PairTable& t,
+                                const Settings& s) {
+  const std::size_t n = d.size();
+  std::vector<double> k_sum(n, 0.0);
+  double dmin = std::numeric_limits<double>::max();
+  double vmax = 0.0;
+  for (std::size_t q = 0; q < b.size(); ++q) {
+    const PairParams& p = t.rows[b.params[q]];
+    const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact;
+    k_sum[static_cast<std::size_t>(b.i[q])] += k;
+    k_sum[static_cast<std::size_t>(b.j[q])] += k;
+    dmin = std::min(dmin, b.rest_length[q]);
+    // P-wave speed of a triangular lattice of these springs (docs/calibration.md):
+    // E·t = 2√3·kn(kn+ks)/(3kn+ks), ρ_disc·t = m/(π r²), V = sqrt(E t / (ρ t)).
+    const double kn = p.kn_pore + p.kn_contact, ks = p.ks_pore + p.ks_contact;
+    if (kn > 0.0) {
+      const double et = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
+      const double mi = d.mass[b.i[q]], ri = d.radius[b.i[q]];
+      const double rho_t = mi / (std::numbers::pi * ri * ri);
+      vmax = std::max(vmax, std::sqrt(et / rho_t));
+    }
+  }
+  // Element springs count where they act now (overlap) or will act at once: unbonded
+  // neighbours that (nearly) touch. A bonded pair that merely touches adds its contact
+  // spring only under compression, and the safety factor covers that doubling.
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    const auto i = static_cast<std::size_t>(c.i[q]), j = static_cast<std::size_t>(c.j[q]);
+    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
+    const double dist = std::sqrt(dx * dx + dz * dz);
+    const double reach = d.radius[i] + d.radius[j];
+    const PairParams& p = t.rows[c.params[q]];
+    const bool bonded = p.bonded && dist < p.alpha * reach;
+    const bool overlapping = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
+    if (!overlapping && (bonded || dist > 1.02 * reach)) continue;
+    k_sum[i] += p.kn_contact + p.ks_contact;
+    k_sum[j] += p.kn_contact + p.ks_contact;
+    dmin = std::min(dmin, dist);
+  }
+  double spring_mass = std::numeric_limits<double>::max();
+  for (std::size_t k = 0; k < n; ++k)
+    if (k_sum[k] > 0.0 && d.support[k] == 0) spring_mass = std::min(spring_mass, std::sqrt(d.mass[k] / k_sum[k]));
+  TimeStepChoice choice;
+  choice.spring_mass = s.dt_safety * spring_mass;
+  choice.eq11 = vmax > 0.0 ? 0.5 * dmin / vmax : std::numeric_limits<double>::max();
+  if (s.dt > 0.0) {
+    choice.dt = s.dt;
+    choice.criterion = "given in the input";
+  } else if (choice.spring_mass <= choice.eq11) {
+    choice.dt = choice.spring_mass;
+    choice.criterion = "spring-mass limit " + std::to_string(s.dt_safety) + " x min sqrt(m/sum k)";
+  } else {
+    choice.dt = choice.eq11;
+    choice.criterion = "eq. 11: 0.5 x D_min / V_p";
+  }
+  if (!(choice.dt < 1e300)) {  // nothing connected: free fall; pick a step from the geometry
+    double rmin = std::numeric_limits<double>::max();
+    for (double r : d.radius) rmin = std::min(rmin, r);
+    choice.dt = s.dt > 0.0 ? s.dt : 1e-4;
+    choice.criterion = s.dt > 0.0 ? "given in the input" : "no springs: default 1e-4 s";
+    (void)rmin;
+  }
+  if (s.dt_factor != 1.0) {
+    choice.dt *= s.dt_factor;
+    choice.criterion += " x factor " + std::to_string(s.dt_factor);
+  }
+  return choice;
+}
+
+}  // namespace mdem::solver

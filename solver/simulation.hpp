@@ -1,0 +1,80 @@
+// The MDEM time loop (paper Fig. 3): forces of contacts and pore-springs, loads, explicit
+// central-difference integration of eq. 1–2. This is the narrow API calibrate/ and app/ use.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/model.hpp"
+#include "solver/pair_params.hpp"
+#include "solver/state.hpp"
+
+namespace mdem::solver {
+
+struct CrackEvent {
+  double time;
+  int32_t bond;
+  uint8_t cause;  // BondState value: 1 tension, 2 shear
+  double x, z;    // bond midpoint
+};
+
+// Quantities of /series in run.h5 at the current time.
+struct Observables {
+  double time = 0.0;
+  double ground_acceleration = 0.0, ground_displacement = 0.0;
+  double base_shear = 0.0, top_displacement = 0.0;
+  double kinetic_energy = 0.0, strain_energy = 0.0;
+  int64_t cracks_tension = 0, cracks_shear = 0;
+  double platen_force = 0.0, platen_displacement = 0.0, lateral_strain = 0.0;
+};
+
+// Why Δt is what it is (eq. 11 or the spring–mass limit).
+struct TimeStepChoice {
+  double dt = 0.0;
+  double eq11 = 0.0;         // 0.5 · D_min / V_p
+  double spring_mass = 0.0;  // safety · min_i sqrt(m_i / Σ k)
+  std::string criterion;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Model model);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One time step. Returns false once the run is unstable (see instability()); then it does nothing.
+  bool step();
+
+  double time() const;
+  int64_t steps() const;
+  double dt() const;
+  const TimeStepChoice& time_step() const;
+  const Model& model() const;
+  const Discs& discs() const;
+  const Bonds& bonds() const;
+  const Contacts& contacts() const;
+  const PairTable& pair_table() const;
+  const std::vector<CrackEvent>& cracks() const;
+  // Cracks per division and cause: [division][0 tension, 1 shear].
+  const std::vector<std::array<int64_t, 2>>& division_cracks() const;
+  Observables observe() const;
+  // Non-empty once the watchdog stopped the run: step, disc, position and probable cause.
+  const std::string& instability() const;
+  // Mean number of bonds + touching contacts evaluated per step so far.
+  double mean_interactions() const;
+  int64_t neighbour_rebuilds() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Δt from eq. 11 (halved, as the rotational mode is faster than the P-wave) and the
+// spring–mass limit, whichever is smaller.
+TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& c, const PairTable& t,
+                                const Settings& s);
+
+}  // namespace mdem::solver

@@ -1,0 +1,59 @@
+// Structure-of-arrays state of discs, pore-springs (bonds) and element contacts (paper §2).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace mdem::solver {
+
+// One index per disc, SI units. Hot arrays first; ~150 bytes per disc.
+struct Discs {
+  std::vector<double> x, z, phi;          // position [m], rotation [rad, counter-clockwise]
+  std::vector<double> vx, vz, omega;      // velocities (integer time levels, velocity Verlet)
+  std::vector<double> fx, fz, moment;     // resultant force [N] and moment [N·m] on the disc
+  std::vector<double> radius, mass, inertia, inv_mass, inv_inertia;
+  std::vector<double> x0, z0;             // initial position (support motion, output)
+  std::vector<double> x_ref, z_ref;       // position at the last neighbour rebuild (skin test)
+  std::vector<int32_t> division;
+  std::vector<int32_t> support;           // 0 free, g > 0 support group g (prescribed motion)
+
+  std::size_t size() const { return x.size(); }
+};
+
+// Values written to run.h5 (bond_state); keep them stable.
+enum class BondState : uint8_t { intact = 0, cracked_tension = 1, cracked_shear = 2 };
+
+// Pore-springs created at t = 0 (eq. 3–5); never added or removed afterwards.
+struct Bonds {
+  std::vector<int32_t> i, j;              // i < j
+  std::vector<double> rest_length;        // L_ij [m]
+  std::vector<double> shear_force;        // tangential spring force, local frame [N]
+  std::vector<uint8_t> state;             // BondState
+  std::vector<uint16_t> params;           // index into the pair-parameter table
+  std::vector<int32_t> division;
+  // Per-bond results of the last force pass (gathered per disc in a fixed order).
+  std::vector<double> fx, fz, mi, mj;     // force on i (j gets −f), moments on i and j
+  std::vector<double> normal_force;       // N, tension positive
+
+  std::size_t size() const { return i.size(); }
+};
+
+// Candidate element contacts: the Verlet list, pairs closer than r_i + r_j + skin, sorted by (i, j).
+struct Contacts {
+  std::vector<int32_t> i, j;
+  std::vector<double> shear_force;        // tangential history, kept across rebuilds by (i, j)
+  std::vector<uint16_t> params;
+  std::vector<double> fx, fz, mi, mj, normal_force;  // normal_force: compression positive, 0 when apart
+  std::vector<uint8_t> touching;
+
+  std::size_t size() const { return i.size(); }
+};
+
+// For each disc, the pairs (bonds or contacts) it belongs to, in a fixed order: CSR.
+// entry = 2·pair + (1 if the disc is the pair's j). Summing in this order makes the
+// forces bit-identical for any thread count.
+struct Incidence {
+  std::vector<int64_t> offset;            // [N + 1]
+  std::vector<int32_t> entry;
+};
+
+}  // namespace mdem::solver

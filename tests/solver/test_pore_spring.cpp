@@ -1,0 +1,108 @@
+// Pore-spring fracture (eq. 6–7): tension break at D > β·L at the right step, shear break when
+// F_t > C + μ·F_n with the force then set to τ_c, cracked springs carry compression only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/laws/pore_spring.hpp"
+#include "solver/simulation.hpp"
+#include "test_models.hpp"
+
+using namespace mdem;
+
+namespace {
+
+// Disc 0 held fixed (group "anchor"), disc 1 moved at a constant velocity (group "pull").
+solver::Model pulled_pair(double vx, double vz, const solver::Material& mat, double r) {
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int div = a.division_index("pair");
+  const int anchor = a.support_index("anchor");
+  const int pull = a.support_index("pull");
+  a.add(0.0, 0.0, r, div, anchor);
+  a.add(2.0 * r, 0.0, r, div, pull);
+  model.materials = {mat};
+  model.loads.gravity = 0.0;
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, vx, vz}};
+  model.settings.dt = 1e-6;
+  return model;
+}
+
+}  // namespace
+
+TEST(PoreSpring, BreaksByTensionAtTheRightStep) {
+  const double r = 0.005, v = 0.013;  // m/s
+  solver::Material mat = fixtures::stiff_material(1e7, 1e6);
+  mat.beta = 1.001;
+  solver::Simulation sim(pulled_pair(v, 0.0, mat, r));
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  const double L = sim.bonds().rest_length[0];
+  // D_n = L + v·n·Δt exceeds β·L first at this step:
+  const auto expected = static_cast<int64_t>(std::floor((mat.beta - 1.0) * L / (v * sim.dt()))) + 1;
+  while (sim.cracks().empty() && sim.steps() < 10 * expected) ASSERT_TRUE(sim.step());
+  ASSERT_EQ(sim.cracks().size(), 1u);
+  EXPECT_EQ(sim.steps(), expected);
+  EXPECT_EQ(sim.cracks()[0].cause, static_cast<uint8_t>(solver::BondState::cracked_tension));
+  EXPECT_EQ(sim.bonds().normal_force[0], 0.0);
+}
+
+TEST(PoreSpring, BreaksByShearAtCoulombLimitAndKeepsTauC) {
+  const double r = 0.005, v = 0.01;
+  solver::Material mat = fixtures::stiff_material(1e7, 1e6);
+  mat.cohesion = 50.0;       // N
+  mat.pore_friction = 0.0;   // τ_c = C exactly
+  solver::Simulation sim(pulled_pair(0.0, v, mat, r));
+  // F_t grows by k_s·v·cos θ·Δt per step; θ stays below 1e-3 rad, so cos θ = 1 to 1e-6.
+  const double per_step = mat.ks_pore * v * sim.dt();
+  const double n_star = mat.cohesion / per_step;
+  while (sim.cracks().empty() && sim.steps() < 10 * n_star) ASSERT_TRUE(sim.step());
+  ASSERT_EQ(sim.cracks().size(), 1u);
+  EXPECT_EQ(sim.cracks()[0].cause, static_cast<uint8_t>(solver::BondState::cracked_shear));
+  EXPECT_NEAR(static_cast<double>(sim.steps()), n_star, 1.0);
+  // At the break the tangential force is set to τ_c (eq. 7).
+  EXPECT_DOUBLE_EQ(std::abs(sim.bonds().shear_force[0]), mat.cohesion);
+}
+
+TEST(PoreSpring, ShearLimitGrowsWithCompression) {
+  solver::PairParams p{};
+  p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 10.0; p.pore_friction = 0.5;
+  // Compressed by 1e-6 m: F_n = 10 N, τ_c = 10 + 0.5·10 = 15 N.
+  const auto below = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 14.9, 0.0, solver::BondState::intact);
+  EXPECT_EQ(below.state, solver::BondState::intact);
+  const auto above = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 15.1, 0.0, solver::BondState::intact);
+  EXPECT_EQ(above.state, solver::BondState::cracked_shear);
+  EXPECT_NEAR(above.shear, 15.0, 1e-9);
+}
+
+TEST(PoreSpring, CrackedCarriesCompressionNotTension) {
+  solver::PairParams p{};
+  p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 10.0; p.pore_friction = 0.5;
+  const double L = 0.01;
+  for (auto state : {solver::BondState::cracked_tension, solver::BondState::cracked_shear}) {
+    const auto pulled = solver::laws::pore_spring(p, L + 1e-6, L, 5.0, 1.0, state);
+    EXPECT_EQ(pulled.normal, 0.0);
+    EXPECT_EQ(pulled.shear, 0.0);
+    const auto pushed = solver::laws::pore_spring(p, L - 1e-6, L, 5.0, 1.0, state);
+    EXPECT_NEAR(pushed.normal, -10.0, 1e-9);      // k·δ = 1e7 · 1e-6, compression
+    EXPECT_NEAR(pushed.shear, 0.5 * 10.0, 1e-9);  // friction limit μ·F_n, not 5 + 1
+    const auto small = solver::laws::pore_spring(p, L - 1e-6, L, 3.0, 1.0, state);
+    EXPECT_NEAR(small.shear, 4.0, 1e-12);         // below the limit it stays elastic
+    EXPECT_EQ(pushed.state, state);               // a crack never heals
+  }
+}
+
+TEST(PoreSpring, CrackedSpringInSimulationCarriesNoTension) {
+  const double r = 0.005;
+  solver::Material mat = fixtures::stiff_material(1e7, 1e6);
+  mat.beta = 1.001;
+  mat.kn_contact = 0.0;  // isolate the pore-spring from the element spring
+  mat.ks_contact = 0.0;
+  // Pull apart until it cracks, then keep pulling: no tension may remain.
+  solver::Model model = pulled_pair(0.02, 0.0, mat, r);
+  solver::Simulation sim(std::move(model));
+  while (sim.cracks().empty()) ASSERT_TRUE(sim.step());
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(sim.step());
+  EXPECT_EQ(sim.bonds().normal_force[0], 0.0);  // in tension: nothing
+  EXPECT_NE(sim.bonds().state[0], 0);
+}

@@ -1,0 +1,157 @@
+// run.h5 follows docs/output.md, run.xdmf names only datasets that exist with their shapes,
+// and 1 and 2 threads give bit-identical datasets.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "h5_read.hpp"
+#include "solver/run.hpp"
+#include "test_models.hpp"
+
+using namespace mdem;
+
+namespace {
+
+// A lattice block between platens, compressed until it cracks: every dataset gets rows.
+solver::Model compressed_block(int threads) {
+  const double r = 0.005;
+  solver::Material mat = fixtures::stiff_material(2e7, 5e6);
+  mat.beta = 1.002;
+  mat.cohesion = 30.0;
+  mat.dashpot_ratio = 0.1;
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int block = a.division_index("block");
+  const int platen = a.division_index("platen");
+  const int bottom = a.support_index("platen_bottom");
+  const int top = a.support_index("platen_top");
+  const int nx = 20, nz = 30;
+  const double h = std::sqrt(3.0) * r;
+  for (int k = -1; k <= nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      const bool is_platen = k < 0 || k == nz;
+      a.add(2 * r * (i + 0.5 * ((k + 2) % 2)), h * k, r, is_platen ? platen : block,
+            k < 0 ? bottom : (k == nz ? top : 0));
+    }
+  a.joints.push_back({block, platen, solver::JointKind::none});
+  model.materials = {mat, mat};
+  model.loads.gravity = 0.0;
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, 0.0, -0.5}};
+  model.settings.threads = threads;
+  model.settings.duration = 4e-4;
+  model.name = "compressed block";
+  model.scenario_text = "name: compressed block\n";
+  return model;
+}
+
+std::string run_to(const std::string& name, int threads) {
+  const auto path = (std::filesystem::temp_directory_path() / name).string();
+  solver::Simulation sim(compressed_block(threads));
+  solver::RunOptions opt;
+  opt.output = path;
+  opt.frames_every = 5e-5;
+  opt.series_every = 1e-5;
+  const auto outcome = solver::run(sim, opt);
+  EXPECT_EQ(outcome.status, "finished");
+  return path;
+}
+
+const std::vector<std::string> kDatasets = {
+    "/divisions/name", "/supports/name", "/particles/radius", "/particles/mass", "/particles/division",
+    "/particles/support", "/particles/initial_position", "/bonds/i", "/bonds/j", "/bonds/rest_length",
+    "/bonds/division", "/bonds/connectivity", "/frames/time", "/frames/position", "/frames/velocity",
+    "/frames/rotation", "/frames/bond_state", "/frames/bond_normal_force", "/frames/contact_offset",
+    "/frames/contact_i", "/frames/contact_j", "/frames/contact_normal_force", "/series/time",
+    "/series/ground_acceleration", "/series/ground_displacement", "/series/base_shear",
+    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/cracks_tension",
+    "/series/cracks_shear", "/series/platen_force", "/series/platen_displacement", "/series/lateral_strain",
+    "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
+    "/cracks/cause", "/cracks/x", "/cracks/z"};
+
+}  // namespace
+
+TEST(RunFile, HoldsEveryContractDatasetWithItsShape) {
+  const std::string path = run_to("mdem_contract.h5", 1);
+  const auto n = fixtures::read_dataset(path, "/particles/radius").dims.at(0);
+  const auto m = fixtures::read_dataset(path, "/bonds/i").dims.at(0);
+  const auto f = fixtures::read_dataset(path, "/frames/time").dims.at(0);
+  const auto s = fixtures::read_dataset(path, "/series/time").dims.at(0);
+  const auto k = fixtures::read_dataset(path, "/cracks/time").dims.at(0);
+  EXPECT_EQ(n, 32u * 20u);  // 30 rows of block and one platen row at each end
+  EXPECT_GT(m, 1000u);
+  // Rows at t = 0, every whole number of steps nearest the cadence, and the last step.
+  const double dt = fixtures::read_attr_double(path, "/meta", "dt");
+  const auto total = static_cast<hsize_t>(std::ceil(4e-4 / dt - 1e-9));
+  auto rows = [&](double every) {
+    const auto e = static_cast<hsize_t>(std::llround(every / dt));
+    return 1 + total / e + (total % e != 0 ? 1 : 0);
+  };
+  EXPECT_EQ(f, rows(5e-5));
+  EXPECT_EQ(s, rows(1e-5));
+  EXPECT_GT(k, 0u) << "the block should crack under this compression";
+  for (const auto& name : kDatasets) EXPECT_TRUE(fixtures::read_dataset(path, name).exists) << name;
+  using V = std::vector<hsize_t>;
+  EXPECT_EQ(fixtures::read_dataset(path, "/particles/initial_position").dims, (V{n, 2}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/position").dims, (V{f, n, 2}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/velocity").dims, (V{f, n, 2}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/rotation").dims, (V{f, n}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/bond_state").dims, (V{f, m}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/bond_normal_force").dims, (V{f, m}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/frames/contact_offset").dims, (V{f + 1}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/bonds/connectivity").dims, (V{m, 2}));
+  EXPECT_EQ(fixtures::read_dataset(path, "/series/division_cracks_tension").dims, (V{s, 2}));
+  for (const char* c : {"/cracks/bond", "/cracks/cause", "/cracks/x", "/cracks/z"})
+    EXPECT_EQ(fixtures::read_dataset(path, c).dims, (V{k})) << c;
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+
+  // XDMF: every HDF reference exists, and the Dimensions written beside it match the dataset.
+  std::ifstream in(std::filesystem::path(path).replace_extension(".xdmf"));
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
+  EXPECT_NE(xml.find("</Xdmf>"), std::string::npos);
+  const std::regex ref("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
+  int refs = 0;
+  for (std::sregex_iterator it(xml.begin(), xml.end(), ref), end; it != end; ++it) {
+    ++refs;
+    std::istringstream dims_text((*it)[1].str());
+    V dims;
+    for (hsize_t v; dims_text >> v;) dims.push_back(v);
+    EXPECT_EQ((*it)[2].str(), std::filesystem::path(path).filename().string());
+    const auto ds = fixtures::read_dataset(path, (*it)[3].str());
+    EXPECT_TRUE(ds.exists) << (*it)[3].str();
+    EXPECT_EQ(ds.dims, dims) << (*it)[3].str();
+  }
+  EXPECT_GT(refs, 9 * 4);
+  // Tags balance (well-formed enough for a reader that streams it).
+  auto count = [&](const std::string& s) {
+    std::size_t c = 0;
+    for (std::size_t p = xml.find(s); p != std::string::npos; p = xml.find(s, p + 1)) ++c;
+    return c;
+  };
+  EXPECT_EQ(count("<Grid "), count("</Grid>"));
+  EXPECT_EQ(count("<DataItem "), count("</DataItem>"));
+  EXPECT_EQ(count("<Attribute "), count("</Attribute>"));
+}
+
+TEST(RunFile, SameResultForOneAndTwoThreads) {
+  const std::string one = run_to("mdem_threads1.h5", 1);
+  const std::string two = run_to("mdem_threads2.h5", 2);
+  int compared = 0;
+  for (const auto& name : kDatasets) {
+    const auto a = fixtures::read_dataset(one, name);
+    const auto b = fixtures::read_dataset(two, name);
+    ASSERT_TRUE(a.exists && b.exists) << name;
+    EXPECT_EQ(a.dims, b.dims) << name;
+    EXPECT_TRUE(a.bytes == b.bytes) << name << " differs between 1 and 2 threads";
+    compared += a.bytes.empty() ? 0 : 1;
+  }
+  EXPECT_GT(compared, 30);
+  EXPECT_GT(fixtures::read_dataset(one, "/cracks/time").dims.at(0), 0u);
+}

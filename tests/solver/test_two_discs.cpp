@@ -1,0 +1,47 @@
+// Two bonded discs: axial oscillation period against T = 2π·sqrt(m_red/k).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/simulation.hpp"
+#include "test_models.hpp"
+
+using namespace mdem;
+
+TEST(TwoDiscs, AxialPeriodMatchesAnalytic) {
+  const double r = 0.005, kn = 1e7;
+  solver::Material mat = fixtures::stiff_material(kn, 0.0);
+  mat.alpha = 1.2;
+  solver::Model model;
+  model.assembly.thickness = 0.1;
+  const int div = model.assembly.division_index("pair");
+  // A 10% gap: the element springs never touch at this amplitude, only the pore-spring acts.
+  model.assembly.add(0.0, 0.0, r, div);
+  model.assembly.add(2.2 * r, 0.0, r, div);
+  model.materials = {mat};
+  model.loads.gravity = 0.0;
+  model.settings.dt_factor = 0.2;  // ω·Δt ≈ 0.14: phase error (ωΔt)²/24 ≈ 8e-4 of a period
+  solver::Simulation sim(std::move(model));
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  // Start the pair moving apart symmetrically.
+  auto& d = const_cast<solver::Discs&>(sim.discs());
+  d.vx[0] = -0.01;
+  d.vx[1] = 0.01;
+  const double m = d.mass[0];
+  const double analytic = 2.0 * std::numbers::pi * std::sqrt(0.5 * m / kn);
+  // Upward zero crossings of the stretch, with linear interpolation between steps.
+  std::vector<double> crossings;
+  double prev = 0.0;
+  while (crossings.size() < 21 && sim.steps() < 2'000'000) {
+    ASSERT_TRUE(sim.step());
+    const double stretch = (d.x[1] - d.x[0]) - 2.2 * r;
+    if (prev < 0.0 && stretch >= 0.0)
+      crossings.push_back(sim.time() - sim.dt() * stretch / (stretch - prev));
+    prev = stretch;
+  }
+  ASSERT_EQ(crossings.size(), 21u);
+  const double measured = (crossings.back() - crossings.front()) / 20.0;
+  // Leapfrog lengthens the period by (ωΔt)²/24 ≈ 8e-4 here; the issue asks for 0.5%.
+  EXPECT_NEAR(measured / analytic, 1.0, 5e-3);
+}
