@@ -1,6 +1,8 @@
-# Benchmarks: never timed tests. `make bench` or build/bench/mdem_bench --help.
+# Benchmarks: never timed tests. One executable per bench/*.cpp, named mdem_bench_<file>.
 file(GLOB MDEM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(MDEM_BENCH_SOURCES)
-  add_executable(mdem_bench ${MDEM_BENCH_SOURCES})
-  target_link_libraries(mdem_bench PRIVATE mdem_app)
-endif()
+foreach(src ${MDEM_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(mdem_bench_${name} ${src})
+  target_link_libraries(mdem_bench_${name} PRIVATE mdem_app)
+  set_target_properties(mdem_bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()
