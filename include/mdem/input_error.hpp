@@ -15,10 +15,19 @@ class InputError : public std::runtime_error {
 // Formats "file:line:column: key: message"; line/column are 1-based, 0 means unknown.
 inline std::string input_location(const std::string& file, int line, int column, const std::string& key) {
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  if (column > 0) s += ":" + std::to_string(column);
+  if (line > 0) {
+    s += ':';
+    s += std::to_string(line);
+  }
+  if (column > 0) {
+    s += ':';
+    s += std::to_string(column);
+  }
   s += ": ";
-  if (!key.empty()) s += key + ": ";
+  if (!key.empty()) {
+    s += key;
+    s += ": ";
+  }
   return s;
 }
 
