@@ -1,0 +1,516 @@
+// Structure templates (paper §4, Figs. 4–10) and user geometry, all built by one engine:
+// one packing over the members' bounding box, divisions by disc centre (paper §2(1)),
+// rebars, supports and joints.
+#include "structures/templates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mdem/input_error.hpp"
+#include "structures/cell_grid.hpp"
+
+namespace mdem::structures {
+
+namespace {
+
+constexpr double kRowPitch = 0.86602540378443864676;  // √3/2: row spacing of the lattice per d
+
+std::string num(double v) {
+  std::string s = std::to_string(v);
+  while (s.size() > 1 && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+void require_positive(double v, const std::string& key) {
+  if (!(v > 0.0)) throw InputError(key + ": expected a positive length, got " + num(v));
+}
+
+enum class Supports : uint8_t { none, ground, platens };
+
+// What every template reduces to.
+struct Plan {
+  std::vector<Shape> shapes;
+  std::vector<RebarLine> rebars;
+  std::vector<JointRule> joints;
+  PackingSpec packing;
+  Supports supports = Supports::none;
+  GroundSpec ground;
+  int platen_rows = 0;
+  double platen_diameter = 0.0;
+  double thickness = 1.0;
+};
+
+// Rows of touching discs of diameter d, stacked as a triangular lattice: row k = 0..rows−1
+// at z_first + dir·k·h, centres x = x_anchor + (odd(k + parity0) ? d/2 : 0) + i·d in [xlo, xhi].
+void add_rows(Discs& out, double x_anchor, double z_first, int dir, int rows, int parity0, double d, double xlo,
+              double xhi) {
+  const double r = 0.5 * d, h = d * kRowPitch, tol = 1e-9 * d;
+  for (int k = 0; k < rows; ++k) {
+    const double z = z_first + dir * k * h;
+    const double off = ((k + parity0) & 1) ? r : 0.0;
+    const long i0 = static_cast<long>(std::ceil((xlo - x_anchor - off - tol) / d));
+    const long i1 = static_cast<long>(std::floor((xhi - x_anchor - off + tol) / d));
+    for (long i = i0; i <= i1; ++i) out.add(x_anchor + off + static_cast<double>(i) * d, z, r);
+  }
+}
+
+// The first shape holding the point, or −1.
+int shape_at(const std::vector<Shape>& shapes, Point p, double tol) {
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+    if (shapes[s].region.contains(p, tol)) return static_cast<int>(s);
+  return -1;
+}
+
+// Polyline samples: every point at arc length 0, step, 2·step, … ≤ length.
+std::vector<Point> along(const std::vector<Point>& line, double step) {
+  std::vector<Point> out;
+  double carry = 0.0;  // arc length into the current segment of the next sample
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const Point a = line[k], b = line[k + 1];
+    const double len = std::hypot(b.x - a.x, b.z - a.z);
+    double s = carry;
+    for (; s <= len * (1.0 + 1e-12); s += step) {
+      const double t = len > 0.0 ? std::min(1.0, s / len) : 0.0;
+      out.push_back({a.x + t * (b.x - a.x), a.z + t * (b.z - a.z)});
+    }
+    carry = s - len;
+  }
+  return out;
+}
+
+double polyline_distance(Point p, const std::vector<Point>& line) {
+  double d = INFINITY;
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) d = std::min(d, segment_distance(p, line[k], line[k + 1]));
+  return d;
+}
+
+class Builder {
+ public:
+  Builder(const Plan& plan, uint64_t seed) : plan_(plan), seed_(seed) {}
+
+  Assembly build() {
+    validate();
+    a_.thickness = plan_.thickness;
+    for (const Shape& s : plan_.shapes) shape_div_.push_back(a_.division_index(s.division));
+    for (const RebarLine& l : plan_.rebars) rebar_div_.push_back(a_.division_index(l.division));
+    bounds_ = plan_.shapes.front().region.bounds();
+    for (const Shape& s : plan_.shapes) {
+      const Rect b = s.region.bounds();
+      bounds_ = {std::min(bounds_.x0, b.x0), std::min(bounds_.z0, b.z0), std::max(bounds_.x1, b.x1),
+                 std::max(bounds_.z1, b.z1)};
+    }
+    if (plan_.packing.kind == PackingKind::triangular) {
+      lattice();
+      lattice_rebars();
+    } else {
+      random_fill();
+    }
+    append_supports();
+    joints();
+    return std::move(a_);
+  }
+
+ private:
+  void validate() const {
+    if (plan_.shapes.empty()) throw InputError("structure.shapes: expected at least one shape");
+    plan_.packing.validate("structure.packing");
+    for (std::size_t s = 0; s < plan_.shapes.size(); ++s) {
+      const std::string key = "structure.shapes[" + std::to_string(s) + "]";
+      if (plan_.shapes[s].division.empty()) throw InputError(key + ".division: expected a name");
+      if (plan_.shapes[s].region.vertices.size() < 3 || !(plan_.shapes[s].region.area() > 0.0))
+        throw InputError(key + ": expected a rectangle or a polygon of at least three vertices and positive area");
+    }
+    for (std::size_t k = 0; k < plan_.rebars.size(); ++k) {
+      const std::string key = "structure.rebars[" + std::to_string(k) + "]";
+      if (plan_.rebars[k].points.size() < 2) throw InputError(key + ".points: expected at least two points");
+      if (plan_.rebars[k].division.empty()) throw InputError(key + ".division: expected a name");
+      if (plan_.rebars[k].diameter < 0.0) throw InputError(key + ".diameter: expected a positive length or 0 (mean size), got " + num(plan_.rebars[k].diameter));
+    }
+    if (plan_.supports == Supports::ground) {
+      if (plan_.ground.rows < 1) throw InputError("structure.ground.rows: expected at least 1, got " + std::to_string(plan_.ground.rows));
+      if (plan_.ground.margin < 0.0) throw InputError("structure.ground.margin: expected a length ≥ 0, got " + num(plan_.ground.margin));
+      if (plan_.ground.diameter < 0.0) throw InputError("structure.ground.diameter: expected a positive length or 0 (packing size), got " + num(plan_.ground.diameter));
+    }
+    if (plan_.supports == Supports::platens) {
+      if (plan_.platen_rows < 1) throw InputError("structure.platen_rows: expected at least 1, got " + std::to_string(plan_.platen_rows));
+      if (plan_.platen_diameter < 0.0) throw InputError("structure.platen_diameter: expected a positive length or 0 (packing size), got " + num(plan_.platen_diameter));
+    }
+    if (!(plan_.thickness > 0.0)) throw InputError("structure.thickness: expected a positive length, got " + num(plan_.thickness));
+  }
+
+  void add_structure_disc(double x, double z, double r, double zmin) {
+    const int s = shape_at(plan_.shapes, {x, std::max(z, zmin)}, 1e-9 * r);
+    if (s >= 0) a_.add(x, z, r, shape_div_[s]);
+  }
+
+  // Support rows; for the lattice they continue it (rows −1, −2, … and n, n+1, …), otherwise
+  // they are flat rows touching the structure's bottom (or top) face.
+  double support_diameter() const {
+    const double given = plan_.supports == Supports::ground ? plan_.ground.diameter : plan_.platen_diameter;
+    if (given > 0.0) return given;
+    if (plan_.packing.kind == PackingKind::triangular) return plan_.packing.diameter;
+    return plan_.supports == Supports::ground ? plan_.packing.sizes.mean() : plan_.packing.sizes.smallest();
+  }
+  bool lattice_supports() const {
+    return plan_.packing.kind == PackingKind::triangular &&
+           std::abs(support_diameter() - plan_.packing.diameter) <= 1e-12 * plan_.packing.diameter;
+  }
+  int support_rows() const { return plan_.supports == Supports::ground ? plan_.ground.rows : plan_.platen_rows; }
+  double margin() const { return plan_.supports == Supports::ground ? plan_.ground.margin : 0.0; }
+
+  Discs bottom_supports() const {
+    Discs out;
+    const double ds = support_diameter(), rs = 0.5 * ds;
+    const double xlo = bounds_.x0 - margin() + rs, xhi = bounds_.x1 + margin() - rs;
+    if (lattice_supports()) {
+      const double d = plan_.packing.diameter, r = 0.5 * d;
+      add_rows(out, bounds_.x0 + r, bounds_.z0 + r - d * kRowPitch, -1, support_rows(), 1, d, xlo, xhi);
+    } else {
+      add_rows(out, xlo, bounds_.z0 - rs, -1, support_rows(), 0, ds, xlo, xhi);
+    }
+    return out;
+  }
+
+  void lattice() {
+    const double d = plan_.packing.diameter, r = 0.5 * d, h = d * kRowPitch, tol = 1e-9 * d;
+    if (bounds_.width() < d - tol || bounds_.height() < d - tol)
+      throw InputError("structure.packing.diameter: " + num(d) + " m discs do not fit in the " + num(bounds_.width()) +
+                       " m × " + num(bounds_.height()) + " m structure");
+    lattice_rows_ = static_cast<long>(std::floor((bounds_.height() - d + tol) / h)) + 1;
+    for (long j = 0; j < lattice_rows_; ++j) {
+      const double z = bounds_.z0 + r + static_cast<double>(j) * h;
+      const double x0 = bounds_.x0 + r + ((j & 1) ? r : 0.0);
+      const long cols = static_cast<long>(std::floor((bounds_.x1 - r + tol - x0) / d)) + 1;
+      for (long i = 0; i < cols; ++i) add_structure_disc(x0 + static_cast<double>(i) * d, z, r, -INFINITY);
+    }
+  }
+
+  void random_fill() {
+    const SizeDistribution& sizes = plan_.packing.sizes;
+    Discs floor;
+    if (plan_.supports != Supports::none) {
+      // Deposit on the top row of the supports, so the lowest discs touch them.
+      bottom_ = bottom_supports();
+      const double ztop = *std::max_element(bottom_.z.begin(), bottom_.z.end());
+      for (std::size_t i = 0; i < bottom_.size(); ++i)
+        if (bottom_.z[i] >= ztop - 1e-9 * bottom_.radius[i]) floor.add(bottom_.x[i], bottom_.z[i], bottom_.radius[i]);
+    }
+    const Discs bars = lay_bars();
+    const Discs fill = random(Region::rectangle(bounds_), sizes, seed_, Keep::centre, floor, bars);
+    for (std::size_t i = 0; i < fill.size(); ++i) add_structure_disc(fill.x[i], fill.z[i], fill.radius[i], bounds_.z0);
+    for (std::size_t i = 0; i < bars.size(); ++i) a_.add(bars.x[i], bars.z[i], bars.radius[i], bar_div_[i]);
+  }
+
+  // Triangular packing: the lattice discs the line passes through become rebar discs. The
+  // line is sampled at d/8; each sample takes its nearest disc if that lies within d/2 of the
+  // line, so the bar is a chain of touching lattice neighbours.
+  void lattice_rebars() {
+    if (plan_.rebars.empty()) return;
+    const double d = plan_.packing.diameter, r = 0.5 * d;
+    CellGrid grid(bounds_.x0, bounds_.z0, bounds_.x1, bounds_.z1, d);
+    for (std::size_t i = 0; i < a_.size(); ++i) grid.insert(static_cast<int32_t>(i), a_.x[i], a_.z[i]);
+    for (std::size_t k = 0; k < plan_.rebars.size(); ++k) {
+      const std::vector<Point>& line = plan_.rebars[k].points;
+      for (const Point& p : along(line, d / 8.0)) {
+        int32_t best = -1;
+        double best_d2 = INFINITY;
+        grid.for_each_near(p.x, p.z, [&](int32_t i) {
+          const double d2 = (a_.x[i] - p.x) * (a_.x[i] - p.x) + (a_.z[i] - p.z) * (a_.z[i] - p.z);
+          if (d2 < best_d2 || (d2 == best_d2 && i < best)) { best_d2 = d2; best = i; }
+        });
+        if (best >= 0 && polyline_distance({a_.x[best], a_.z[best]}, line) <= r * (1.0 + 1e-9))
+          a_.division[best] = rebar_div_[k];
+      }
+    }
+  }
+
+  // Random packing: rebar discs laid touching along each line, from its first point; a disc
+  // whose centre is outside every shape, or that would overlap an earlier bar disc (a bend, a
+  // crossing) or a support, is left out. The packing then grows around them (packing.hpp,
+  // `fixed`), so concrete touches the bars without replacing or moving discs.
+  Discs lay_bars() {
+    Discs bars;
+    if (plan_.rebars.empty()) return bars;
+    const SizeDistribution& sizes = plan_.packing.sizes;
+    double rmax = 0.0;
+    for (double r : bottom_.radius) rmax = std::max(rmax, r);
+    for (const RebarLine& l : plan_.rebars) rmax = std::max(rmax, 0.5 * (l.diameter > 0.0 ? l.diameter : sizes.mean()));
+    const Rect g = bounds_.inset(-2.0 * rmax);
+    CellGrid grid(g.x0, g.z0, g.x1, g.z1, 2.0 * rmax);
+    Discs taken = bottom_;  // what a new bar disc must not overlap
+    for (std::size_t i = 0; i < taken.size(); ++i) grid.insert(static_cast<int32_t>(i), taken.x[i], taken.z[i]);
+    for (std::size_t k = 0; k < plan_.rebars.size(); ++k) {
+      const double rb = 0.5 * (plan_.rebars[k].diameter > 0.0 ? plan_.rebars[k].diameter : sizes.mean());
+      for (const Point& p : along(plan_.rebars[k].points, 2.0 * rb)) {
+        bool clear = shape_at(plan_.shapes, p, 1e-9 * rb) >= 0;  // as in the lattice: inside a member
+        grid.for_each_near(p.x, p.z, [&](int32_t j) {
+          clear = clear && std::hypot(taken.x[j] - p.x, taken.z[j] - p.z) >= (rb + taken.radius[j]) * (1.0 - 1e-9);
+        });
+        if (!clear) continue;
+        bars.add(p.x, p.z, rb);
+        bar_div_.push_back(rebar_div_[k]);
+        taken.add(p.x, p.z, rb);
+        grid.insert(static_cast<int32_t>(taken.size() - 1), p.x, p.z);
+      }
+    }
+    return bars;
+  }
+
+  void append_supports() {
+    if (plan_.supports == Supports::none) return;
+    const bool ground = plan_.supports == Supports::ground;
+    support_div_ = a_.division_index(ground ? "ground" : "platen");
+    const int32_t below = a_.support_index(ground ? "ground" : "platen_bottom");
+    const Discs bottom = plan_.packing.kind == PackingKind::random ? bottom_ : bottom_supports();
+    for (std::size_t i = 0; i < bottom.size(); ++i) a_.add(bottom.x[i], bottom.z[i], bottom.radius[i], support_div_, below);
+    if (ground) return;
+    const int32_t above = a_.support_index("platen_top");
+    Discs top;
+    const double ds = support_diameter(), rs = 0.5 * ds;
+    const double xlo = bounds_.x0 + rs, xhi = bounds_.x1 - rs;
+    if (lattice_supports()) {
+      const double d = plan_.packing.diameter, r = 0.5 * d;
+      const long n = lattice_rows_;
+      add_rows(top, bounds_.x0 + r, bounds_.z0 + r + static_cast<double>(n) * d * kRowPitch, +1, plan_.platen_rows,
+               static_cast<int>(n & 1), d, xlo, xhi);
+    } else {
+      double ztop = bounds_.z1;  // random: the ceiling; lattice: the top of its last row
+      if (plan_.packing.kind == PackingKind::triangular)
+        ztop = bounds_.z0 + plan_.packing.diameter * (1.0 + kRowPitch * static_cast<double>(lattice_rows_ - 1));
+      add_rows(top, xlo, ztop + rs, +1, plan_.platen_rows, 0, ds, xlo, xhi);
+    }
+    for (std::size_t i = 0; i < top.size(); ++i) a_.add(top.x[i], top.z[i], top.radius[i], support_div_, above);
+  }
+
+  void joints() {
+    for (std::size_t k = 0; k < plan_.joints.size(); ++k) {
+      const JointRule& rule = plan_.joints[k];
+      const std::string key = "structure.joints[" + std::to_string(k) + "]";
+      const int32_t ia = find_division(rule.a, key + ".a"), ib = find_division(rule.b, key + ".b");
+      if (ia == ib) throw InputError(key + ": expected two different divisions, got \"" + rule.a + "\" twice");
+      bool duplicate = false;
+      for (const solver::Joint& j : a_.joints) {
+        if ((j.a == ia && j.b == ib) || (j.a == ib && j.b == ia)) {
+          if (j.kind != rule.kind)
+            throw InputError(key + ": \"" + rule.a + "\"–\"" + rule.b + "\" is already given with another kind");
+          duplicate = true;
+        }
+      }
+      if (!duplicate) a_.joints.push_back({ia, ib, rule.kind});
+    }
+  }
+  int32_t find_division(const std::string& name, const std::string& key) const {
+    for (std::size_t k = 0; k < a_.division_names.size(); ++k)
+      if (a_.division_names[k] == name) return static_cast<int32_t>(k);
+    std::string known;
+    for (const std::string& n : a_.division_names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(key + ": unknown division \"" + name + "\" (known: " + known + ")");
+  }
+
+  const Plan& plan_;
+  uint64_t seed_;
+  Assembly a_;
+  Rect bounds_;
+  std::vector<int32_t> shape_div_, rebar_div_, bar_div_;
+  int32_t support_div_ = -1;
+  long lattice_rows_ = 0;
+  Discs bottom_;  // random packing: the bottom supports it was deposited on
+};
+
+Shape rect(const std::string& division, double x0, double z0, double x1, double z1) {
+  return {division, Region::rectangle(x0, z0, x1, z1)};
+}
+
+void check_fits(double size, double length, const std::string& key) {
+  require_positive(length, key);
+  if (length < size)
+    throw InputError(key + ": " + num(length) + " m is smaller than one disc (" + num(size) + " m)");
+}
+
+}  // namespace
+
+void PackingSpec::validate(const std::string& key) const {
+  if (kind == PackingKind::triangular) require_positive(diameter, key + ".diameter");
+  else sizes.validate(key.c_str());
+}
+
+RebarLength rebar_length_from(std::string_view word, const std::string& key) {
+  if (word == "long") return RebarLength::full;
+  if (word == "short") return RebarLength::half;
+  throw InputError(key + ": expected \"long\" or \"short\", got \"" + std::string(word) + "\"");
+}
+
+Assembly make_specimen(const SpecimenSpec& spec, uint64_t seed) {
+  spec.packing.validate("structure.packing");
+  check_fits(spec.packing.largest(), spec.width, "structure.width");
+  check_fits(spec.packing.largest(), spec.height, "structure.height");
+  Plan plan;
+  plan.shapes = {rect("specimen", 0.0, 0.0, spec.width, spec.height)};
+  plan.packing = spec.packing;
+  plan.supports = Supports::platens;
+  plan.platen_rows = spec.platen_rows;
+  plan.platen_diameter = spec.platen_diameter;
+  plan.joints = {{"specimen", "platen", spec.platen_joint}};
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly make_frame(const FrameSpec& spec, uint64_t seed) {
+  spec.packing.validate("structure.packing");
+  const double d = spec.packing.largest();
+  check_fits(d, spec.column_width, "structure.column_width");
+  check_fits(d, spec.beam_depth, "structure.beam_depth");
+  require_positive(spec.span, "structure.span");
+  require_positive(spec.height, "structure.height");
+  if (!(spec.span > 2.0 * spec.column_width))
+    throw InputError("structure.span: expected more than two column widths (" + num(2.0 * spec.column_width) + " m), got " + num(spec.span));
+  if (!(spec.height > spec.beam_depth))
+    throw InputError("structure.height: expected more than the beam depth (" + num(spec.beam_depth) + " m), got " + num(spec.height));
+  if (spec.footing_height < 0.0) throw InputError("structure.footing_height: expected a length ≥ 0, got " + num(spec.footing_height));
+  if (spec.footing_overhang < 0.0) throw InputError("structure.footing_overhang: expected a length ≥ 0, got " + num(spec.footing_overhang));
+  const bool footing = spec.footing_height > 0.0;
+  if (footing) check_fits(d, spec.footing_height, "structure.footing_height");
+  const double hf = footing ? spec.footing_height : 0.0;
+  const double top = hf + spec.height, soffit = top - spec.beam_depth;
+  Plan plan;
+  plan.shapes = {rect("column_left", 0.0, hf, spec.column_width, soffit),
+                 rect("column_right", spec.span - spec.column_width, hf, spec.span, soffit),
+                 rect("beam", 0.0, soffit, spec.span, top)};
+  plan.joints = {{"column_left", "beam", JointKind::bonded}, {"column_right", "beam", JointKind::bonded}};
+  if (footing) {
+    plan.shapes.push_back(rect("footing", -spec.footing_overhang, 0.0, spec.span + spec.footing_overhang, hf));
+    plan.joints.push_back({"footing", "column_left", JointKind::bonded});
+    plan.joints.push_back({"footing", "column_right", JointKind::bonded});
+    plan.joints.push_back({"ground", "footing", JointKind::bonded});
+  } else {
+    plan.joints.push_back({"ground", "column_left", JointKind::bonded});
+    plan.joints.push_back({"ground", "column_right", JointKind::bonded});
+  }
+  plan.packing = spec.packing;
+  plan.supports = Supports::ground;
+  plan.ground = spec.ground;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly make_wall(const WallSpec& spec, uint64_t seed) {
+  spec.packing.validate("structure.packing");
+  check_fits(spec.packing.largest(), spec.width, "structure.width");
+  check_fits(spec.packing.largest(), spec.height, "structure.height");
+  Plan plan;
+  plan.shapes = {rect("wall", 0.0, 0.0, spec.width, spec.height)};
+  plan.joints = {{"ground", "wall", JointKind::bonded}};
+  plan.packing = spec.packing;
+  plan.supports = Supports::ground;
+  plan.ground = spec.ground;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly make_framed_wall(const FramedWallSpec& spec, uint64_t seed) {
+  spec.packing.validate("structure.packing");
+  const double d = spec.packing.largest();
+  check_fits(d, spec.column_width, "structure.column_width");
+  check_fits(d, spec.beam_depth, "structure.beam_depth");
+  require_positive(spec.span, "structure.span");
+  require_positive(spec.height, "structure.height");
+  if (!(spec.span - 2.0 * spec.column_width >= d))
+    throw InputError("structure.span: expected room for the wall between the columns, got " + num(spec.span));
+  if (!(spec.height - spec.beam_depth >= d))
+    throw InputError("structure.height: expected room for the wall under the beam, got " + num(spec.height));
+  const double soffit = spec.height - spec.beam_depth;
+  const double cw = spec.column_width;
+  Plan plan;
+  plan.shapes = {rect("wall", cw, 0.0, spec.span - cw, soffit), rect("column_left", 0.0, 0.0, cw, soffit),
+                 rect("column_right", spec.span - cw, 0.0, spec.span, soffit),
+                 rect("beam", 0.0, soffit, spec.span, spec.height)};
+  const JointKind wf = spec.wall_frame_joint;
+  plan.joints = {{"column_left", "beam", JointKind::bonded}, {"column_right", "beam", JointKind::bonded},
+                 {"wall", "column_left", wf},   {"wall", "column_right", wf},
+                 {"wall", "beam", wf},          {"ground", "wall", JointKind::bonded},
+                 {"ground", "column_left", JointKind::bonded}, {"ground", "column_right", JointKind::bonded}};
+  plan.packing = spec.packing;
+  plan.supports = Supports::ground;
+  plan.ground = spec.ground;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly make_rc_pier(const RcPierSpec& spec, uint64_t seed) {
+  spec.packing.validate("structure.packing");
+  check_fits(spec.packing.largest(), spec.width, "structure.width");
+  check_fits(spec.packing.largest(), spec.height, "structure.height");
+  const PierRebars& rb = spec.rebars;
+  if (rb.count < 1) throw InputError("structure.rebars.count: expected at least 1, got " + std::to_string(rb.count));
+  require_positive(rb.cover, "structure.rebars.cover");
+  if (!(2.0 * rb.cover < spec.width) && rb.count > 1)
+    throw InputError("structure.rebars.cover: expected less than half the width (" + num(0.5 * spec.width) + " m), got " + num(rb.cover));
+  if (rb.diameter < 0.0) throw InputError("structure.rebars.diameter: expected a positive length or 0 (mean size), got " + num(rb.diameter));
+  Plan plan;
+  plan.shapes = {rect("concrete", 0.0, 0.0, spec.width, spec.height)};
+  const bool lattice = spec.packing.kind == PackingKind::triangular;
+  const double db = lattice ? spec.packing.diameter : (rb.diameter > 0.0 ? rb.diameter : spec.packing.sizes.mean());
+  const double end = rb.length == RebarLength::full ? spec.height : 0.5 * spec.height;
+  // Lattice: the discs within d/2 of the axis from z = 0; random: touching discs from z = d/2.
+  const double z_first = lattice ? 0.0 : 0.5 * db;
+  const double z_last = lattice ? end : (rb.length == RebarLength::full ? end - 0.5 * db : end);
+  for (int k = 0; k < rb.count; ++k) {
+    const double x = rb.count == 1 ? 0.5 * spec.width
+                                   : rb.cover + (spec.width - 2.0 * rb.cover) * k / static_cast<double>(rb.count - 1);
+    plan.rebars.push_back({{{x, z_first}, {x, z_last}}, "rebar", rb.diameter});
+  }
+  plan.joints = {{"concrete", "rebar", JointKind::bonded}, {"ground", "concrete", JointKind::bonded}};
+  if (rb.anchored) plan.joints.push_back({"ground", "rebar", JointKind::bonded});
+  plan.packing = spec.packing;
+  plan.supports = Supports::ground;
+  plan.ground = spec.ground;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly make_geometry(const GeometrySpec& spec, uint64_t seed) {
+  Plan plan;
+  plan.shapes = spec.shapes;
+  plan.rebars = spec.rebars;
+  plan.joints = spec.joints;
+  plan.packing = spec.packing;
+  plan.supports = spec.ground ? Supports::ground : Supports::none;
+  plan.ground = spec.ground_spec;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
+Assembly triangular_block(int64_t nx, int64_t nz, double d, BlockSupport support, int support_rows) {
+  if (nx < 1 || nz < 1) throw InputError("block: expected at least one disc each way, got " + std::to_string(nx) + " × " + std::to_string(nz));
+  require_positive(d, "block.diameter");
+  if (support != BlockSupport::none && support_rows < 1)
+    throw InputError("block.support_rows: expected at least 1, got " + std::to_string(support_rows));
+  const int64_t srows = support == BlockSupport::none ? 0 : (support == BlockSupport::ground ? 1 : 2) * support_rows;
+  const std::size_t n = static_cast<std::size_t>(nx * (nz + srows));
+  Assembly a;
+  a.x.reserve(n); a.z.reserve(n); a.radius.reserve(n); a.division.reserve(n); a.support.reserve(n);
+  const double r = 0.5 * d, h = d * kRowPitch;
+  const int32_t block = a.division_index("block");
+  auto row = [&](int64_t j, int32_t div, int32_t sup) {
+    const double z = r + static_cast<double>(j) * h;
+    const double x0 = r + ((j & 1) ? r : 0.0);
+    for (int64_t i = 0; i < nx; ++i) a.add(x0 + static_cast<double>(i) * d, z, r, div, sup);
+  };
+  for (int64_t j = 0; j < nz; ++j) row(j, block, 0);
+  if (support == BlockSupport::ground) {
+    const int32_t div = a.division_index("ground"), sup = a.support_index("ground");
+    for (int64_t k = 1; k <= support_rows; ++k) row(-k, div, sup);
+    a.joints.push_back({div, block, JointKind::bonded});
+  } else if (support == BlockSupport::platens) {
+    const int32_t div = a.division_index("platen");
+    const int32_t below = a.support_index("platen_bottom"), above = a.support_index("platen_top");
+    for (int64_t k = 1; k <= support_rows; ++k) row(-k, div, below);
+    for (int64_t k = 0; k < support_rows; ++k) row(nz + k, div, above);
+    a.joints.push_back({div, block, JointKind::bonded});
+  }
+  return a;
+}
+
+}  // namespace mdem::structures
