@@ -1,0 +1,141 @@
+// Damage per division, drift and damage states from one run.h5.
+#include "reports/damage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+namespace mdem::reports {
+
+const char* to_string(DamageState s) {
+  switch (s) {
+    case DamageState::none: return "none";
+    case DamageState::slight: return "slight";
+    case DamageState::moderate: return "moderate";
+    case DamageState::severe: return "severe";
+    case DamageState::collapse: return "collapse";
+  }
+  return "none";
+}
+
+DamageState classify(double value, const std::array<double, 4>& upper) {
+  for (std::size_t k = 0; k < upper.size(); ++k)
+    if (value < upper[k]) return static_cast<DamageState>(k);
+  return DamageState::collapse;
+}
+
+double cell_area(double radius) { return 4.0 * radius * radius * std::numbers::sqrt3 / 2.0; }
+
+Extent free_disc_extent(const RunFile& run) {
+  const auto& r = run.radius();
+  const auto& p = run.initial_position();
+  const auto& sup = run.support();
+  bool any_free = std::any_of(sup.begin(), sup.end(), [](int32_t s) { return s == 0; });
+  Extent e;
+  bool first = true;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (any_free && sup[i] != 0) continue;
+    const double x = p[2 * i], z = p[2 * i + 1];
+    if (first) {
+      e = {x - r[i], x + r[i], z - r[i], z + r[i]};
+      first = false;
+    } else {
+      e.x_min = std::min(e.x_min, x - r[i]);
+      e.x_max = std::max(e.x_max, x + r[i]);
+      e.z_min = std::min(e.z_min, z - r[i]);
+      e.z_max = std::max(e.z_max, z + r[i]);
+    }
+  }
+  return e;
+}
+
+RunSummary summarize(const RunFile& run) {
+  RunSummary s;
+  const RunMeta& m = run.meta();
+  s.file = run.path();
+  s.scenario_name = m.scenario_name;
+  s.label = !m.scenario_name.empty() ? m.scenario_name : std::filesystem::path(run.path()).stem().string();
+  s.status = m.status;
+  s.complete = m.complete;
+  s.steps = m.steps;
+  s.dt = m.dt;
+  s.end_time = m.end_time;
+  s.particles = run.particle_count();
+  s.bonds = run.bond_count();
+  s.frames = run.frame_count();
+  if (!run.frame_times().empty()) s.time_reached = run.frame_times().back();
+  if (!run.series_time().empty()) s.time_reached = std::max(s.time_reached, run.series_time().back());
+
+  const std::size_t D = run.division_count();
+  s.divisions.resize(D);
+  for (std::size_t d = 0; d < D; ++d) s.divisions[d].name = run.division_names()[d];
+  for (std::size_t i = 0; i < run.particle_count(); ++i) {
+    DivisionDamage& dd = s.divisions[static_cast<std::size_t>(run.particle_division()[i])];
+    dd.particles += 1;
+    dd.area += cell_area(run.radius()[i]);
+  }
+  for (int32_t d : run.bond_division()) s.divisions[static_cast<std::size_t>(d)].bonds += 1;
+
+  // A bond breaks once; should a writer repeat a row, the first one decides the cause.
+  const CrackEvents& c = run.cracks();
+  std::vector<uint8_t> seen(run.bond_count(), 0);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto b = static_cast<std::size_t>(c.bond[k]);
+    if (seen[b]) continue;
+    seen[b] = 1;
+    DivisionDamage& dd = s.divisions[static_cast<std::size_t>(run.bond_division()[b])];
+    if (c.cause[k] == 1) {
+      dd.cracks_tension += 1;
+      s.cracks_tension += 1;
+    } else if (c.cause[k] == 2) {
+      dd.cracks_shear += 1;
+      s.cracks_shear += 1;
+    }
+  }
+  for (DivisionDamage& dd : s.divisions) {
+    const double broken = static_cast<double>(dd.cracks_tension + dd.cracks_shear);
+    dd.damage_index = dd.bonds ? broken / static_cast<double>(dd.bonds) : 0.0;
+    dd.crack_density = dd.area > 0 ? broken / dd.area : 0.0;
+    dd.state = classify(dd.damage_index, damage_thresholds.damage_index);
+    s.area += dd.area;
+  }
+  const double broken = static_cast<double>(s.cracks_tension + s.cracks_shear);
+  s.damage_index = s.bonds ? broken / static_cast<double>(s.bonds) : 0.0;
+  s.crack_density = s.area > 0 ? broken / s.area : 0.0;
+
+  const Extent e = free_disc_extent(run);
+  s.structure_height = e.height();
+  s.structure_width = e.width();
+
+  if (run.has_series("top_displacement") && s.structure_height > 0) {
+    const std::vector<double> u = run.series("top_displacement");
+    if (!u.empty()) {
+      double peak = 0;
+      for (double v : u) peak = std::max(peak, std::abs(v));
+      const std::size_t n_last = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(0.05 * u.size())));
+      double sum = 0;
+      for (std::size_t k = u.size() - n_last; k < u.size(); ++k) sum += u[k];
+      s.max_drift = peak / s.structure_height;
+      s.residual_drift = std::abs(sum / static_cast<double>(n_last)) / s.structure_height;
+    }
+  }
+  if (run.has_series("base_shear")) {
+    const std::vector<double> v = run.series("base_shear");
+    if (!v.empty()) {
+      double peak = 0;
+      for (double x : v) peak = std::max(peak, std::abs(x));
+      s.peak_base_shear = peak;
+    }
+  }
+
+  s.state_by_index = classify(s.damage_index, damage_thresholds.damage_index);
+  s.state = s.state_by_index;
+  if (s.max_drift) {
+    s.state_by_drift = classify(*s.max_drift, damage_thresholds.drift);
+    s.state = std::max(s.state, *s.state_by_drift);
+  }
+  return s;
+}
+
+}  // namespace mdem::reports

@@ -1,0 +1,339 @@
+// PLplot line plots (pngcairo for the page, svgcairo for print) of /series/* and /cracks.
+#include "reports/plots.hpp"
+
+#include <plplot/plstream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "reports/spectrum.hpp"
+
+namespace mdem::reports {
+namespace {
+
+constexpr double g0 = 9.80665;  // m/s², standard gravity, for spectra in g
+
+// Colour map 0 indices used below; index 0 is the (white) background.
+enum Colour : PLINT { black = 1, red = 2, blue = 3, green = 4, orange = 5, purple = 6, light_grey = 7 };
+
+struct Curve {
+  std::vector<double> x, y;
+  std::string label;
+  PLINT colour = black;
+};
+
+// Keeps the first and last point and, per bucket of consecutive samples, the lowest and
+// highest y in their original order, so peaks survive and files stay small.
+Curve decimate(const Curve& c, std::size_t max_points = 4000) {
+  const std::size_t n = std::min(c.x.size(), c.y.size());
+  if (n <= max_points) return c;
+  Curve out{{}, {}, c.label, c.colour};
+  const std::size_t buckets = max_points / 2;
+  const double width = static_cast<double>(n) / static_cast<double>(buckets);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const auto lo = static_cast<std::size_t>(b * width);
+    const auto hi = std::min(n, static_cast<std::size_t>((b + 1) * width));
+    if (lo >= hi) continue;
+    std::size_t kmin = lo, kmax = lo;
+    for (std::size_t k = lo; k < hi; ++k) {
+      if (c.y[k] < c.y[kmin]) kmin = k;
+      if (c.y[k] > c.y[kmax]) kmax = k;
+    }
+    for (std::size_t k : {std::min(kmin, kmax), std::max(kmin, kmax)}) {
+      out.x.push_back(c.x[k]);
+      out.y.push_back(c.y[k]);
+    }
+  }
+  out.x.push_back(c.x[n - 1]);
+  out.y.push_back(c.y[n - 1]);
+  return out;
+}
+
+void range(const std::vector<Curve>& curves, bool x_axis, double& lo, double& hi) {
+  lo = INFINITY, hi = -INFINITY;
+  for (const Curve& c : curves)
+    for (double v : x_axis ? c.x : c.y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) {
+    const double pad = lo != 0 ? 0.1 * std::abs(lo) : 1.0;
+    lo -= pad, hi += pad;
+  } else if (!x_axis) {
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad, hi += pad;
+  }
+}
+
+void render(const char* device, const std::string& file, const std::string& title, const std::string& xlabel,
+            const std::string& ylabel, const std::vector<Curve>& curves, bool log_x) {
+  plstream pls;
+  pls.sdev(device);
+  pls.sfnam(file.c_str());
+  pls.spage(0, 0, 720, 440, 0, 0);
+  const PLINT r[] = {255, 0, 214, 31, 44, 255, 148, 220};
+  const PLINT g[] = {255, 0, 39, 119, 160, 127, 103, 220};
+  const PLINT b[] = {255, 0, 40, 180, 44, 14, 189, 220};
+  pls.scmap0(r, g, b, 8);
+  pls.init();
+  pls.adv(0);
+  pls.schr(0, 0.9);
+  pls.vpor(0.11, 0.97, 0.12, 0.9);
+
+  std::vector<Curve> shown;
+  for (const Curve& c : curves) {
+    Curve d = decimate(c);
+    if (log_x)
+      for (double& x : d.x) x = std::log10(std::max(x, 1e-12));
+    shown.push_back(std::move(d));
+  }
+  double x0, x1, y0, y1;
+  range(shown, true, x0, x1);
+  range(shown, false, y0, y1);
+  pls.wind(x0, x1, y0, y1);
+  const char* xopt_grid = log_x ? "gl" : "g";
+  pls.col0(light_grey);
+  pls.width(0.5);
+  pls.box(xopt_grid, 0, 0, "g", 0, 0);
+  pls.col0(black);
+  pls.width(1.0);
+  pls.box(log_x ? "bclnst" : "bcnst", 0, 0, "bcnstv", 0, 0);
+  pls.lab(xlabel.c_str(), ylabel.c_str(), title.c_str());
+  pls.width(1.6);
+  for (const Curve& c : shown) {
+    pls.col0(c.colour);
+    pls.line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
+  }
+  if (curves.size() > 1) {
+    const PLINT n = static_cast<PLINT>(curves.size());
+    std::vector<PLINT> opt(n, PL_LEGEND_LINE), colours(n), styles(n, 1), text_colours(n, black);
+    std::vector<PLFLT> widths(n, 1.6);
+    std::vector<const char*> text(n);
+    for (PLINT k = 0; k < n; ++k) {
+      colours[k] = curves[k].colour;
+      text[k] = curves[k].label.c_str();
+    }
+    PLFLT w, h;
+    pls.width(1.0);
+    pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
+               0.02, 0.02, 0.08, 0, black, 1, 0, 0, n, opt.data(), 0.8, 0.9, 2.0, 0.0, text_colours.data(),
+               text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(),
+               nullptr, nullptr, nullptr, nullptr);
+  }
+}
+
+bool has_device(const char* name) {
+  const char* menus[256];
+  const char* devs[256];
+  const char** pm = menus;
+  const char** pd = devs;
+  int n = 256;
+  plgDevs(&pm, &pd, &n);
+  for (int k = 0; k < n; ++k)
+    if (std::string(pd[k]) == name) return true;
+  return false;
+}
+
+bool all_zero(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0 || !std::isfinite(x); });
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+class Plotter {
+ public:
+  Plotter(const std::string& figdir, const std::string& prefix) : figdir_(figdir), prefix_(prefix) {}
+  PlotResult plot(const std::string& key, const std::string& title, const std::string& xlabel,
+                  const std::string& ylabel, const std::vector<Curve>& curves, bool log_x = false) {
+    PlotResult r{key, title, prefix_ + key + ".png", prefix_ + key + ".svg", ""};
+    render("pngcairo", (std::filesystem::path(figdir_) / r.png).string(), title, xlabel, ylabel, curves, log_x);
+    render(svg_device_, (std::filesystem::path(figdir_) / r.svg).string(), title, xlabel, ylabel, curves, log_x);
+    return r;
+  }
+  const char* svg_device_ = has_device("svgcairo") ? "svgcairo" : "svg";
+
+ private:
+  std::string figdir_, prefix_;
+};
+
+PlotResult skipped(const std::string& key, const std::string& title, const std::string& note) {
+  return {key, title, "", "", note};
+}
+
+}  // namespace
+
+bool plplot_available(std::string& why) {
+  if (has_device("pngcairo")) return true;
+  why = "PLplot has no pngcairo driver (install the Debian package plplot-driver-cairo)";
+  return false;
+}
+
+std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary, const std::string& figdir,
+                                   const std::string& prefix) {
+  std::vector<PlotResult> out;
+  Plotter p(figdir, prefix);
+  const std::vector<double>& t = run.series_time();
+  // A series is usable when present (and /series/time with it) and not all zero.
+  auto get = [&](const std::string& name, std::vector<double>& v, std::string& why) {
+    if (!run.has_series(name)) {
+      why = "/series/" + name + " is not in the run file";
+      return false;
+    }
+    v = run.series(name);
+    if (v.empty() || all_zero(v)) {
+      why = "/series/" + name + " is all zero";
+      return false;
+    }
+    return true;
+  };
+  auto tcut = [&](const std::vector<double>& v) { return std::vector<double>(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(v.size())); };
+
+  std::vector<double> ag, shear, top, ek, es, pf, pd;
+  std::string why;
+
+  const std::string ag_title = "ground acceleration";
+  std::string why_ag;
+  if (get("ground_acceleration", ag, why_ag)) {
+    double pga = 0;
+    for (double a : ag) pga = std::max(pga, std::abs(a));
+    PlotResult r = p.plot("ground_acceleration", ag_title + " (PGA " + fmt("%.3g", pga) + " m/s², " + fmt("%.3g", pga / g0) + " g)",
+                          "time [s]", "a#dg#u [m/s²]", {{tcut(ag), ag, "", black}});
+    r.title = ag_title;
+    out.push_back(r);
+  } else {
+    out.push_back(skipped("ground_acceleration", ag_title, why_ag));
+  }
+
+  const bool have_shear = get("base_shear", shear, why);
+  if (have_shear) {
+    std::vector<double> kn(shear.size());
+    std::transform(shear.begin(), shear.end(), kn.begin(), [](double v) { return v / 1000; });
+    out.push_back(p.plot("base_shear", "base shear", "time [s]", "base shear [kN]", {{tcut(shear), kn, "", blue}}));
+  } else {
+    out.push_back(skipped("base_shear", "base shear", why));
+  }
+
+  const double H = summary.structure_height;
+  std::string why_top;
+  const bool have_top = get("top_displacement", top, why_top) && H > 0;
+  std::vector<double> drift_pc(top.size());
+  for (std::size_t k = 0; k < top.size(); ++k) drift_pc[k] = 100 * top[k] / H;
+  if (have_top) {
+    out.push_back(p.plot("drift", "top drift (top displacement / height " + fmt("%.3g", H) + " m)", "time [s]",
+                         "drift [%]", {{tcut(top), drift_pc, "", red}}));
+  } else {
+    out.push_back(skipped("drift", "top drift", H > 0 ? why_top : "the structure has no height"));
+  }
+
+  if (have_shear && have_top) {
+    const std::size_t n = std::min(shear.size(), top.size());
+    Curve c{std::vector<double>(drift_pc.begin(), drift_pc.begin() + static_cast<std::ptrdiff_t>(n)), {}, "", black};
+    for (std::size_t k = 0; k < n; ++k) c.y.push_back(shear[k] / 1000);
+    out.push_back(p.plot("hysteresis", "hysteresis: base shear vs top drift", "drift [%]", "base shear [kN]", {c}));
+  } else {
+    out.push_back(skipped("hysteresis", "hysteresis", !have_shear ? why : why_top));
+  }
+
+  // Crack counts: the series when written, otherwise the /cracks table as steps.
+  {
+    std::vector<double> ct, cs;
+    const bool st = run.has_series("cracks_tension"), ss = run.has_series("cracks_shear");
+    Curve tension{{}, {}, "tension", red}, shear_c{{}, {}, "shear", blue};
+    std::string note;
+    if (st && ss) {
+      ct = run.series("cracks_tension");
+      cs = run.series("cracks_shear");
+      tension.x = tcut(ct), tension.y = ct;
+      shear_c.x = tcut(cs), shear_c.y = cs;
+    } else {
+      const CrackEvents& c = run.cracks();
+      std::vector<std::pair<double, uint8_t>> ev;
+      for (std::size_t k = 0; k < c.size(); ++k) ev.emplace_back(c.time[k], c.cause[k]);
+      std::sort(ev.begin(), ev.end());
+      double nt = 0, ns = 0;
+      const double t0 = !run.frame_times().empty() ? run.frame_times().front() : 0.0;
+      tension.x = {t0}, tension.y = {0}, shear_c.x = {t0}, shear_c.y = {0};
+      for (const auto& [time, cause] : ev) {
+        Curve& cur = cause == 1 ? tension : shear_c;
+        double& n = cause == 1 ? nt : ns;
+        if (cause != 1 && cause != 2) continue;
+        cur.x.push_back(time), cur.y.push_back(n);
+        n += 1;
+        cur.x.push_back(time), cur.y.push_back(n);
+      }
+      const double t_end = std::max(summary.time_reached, t0);
+      tension.x.push_back(t_end), tension.y.push_back(nt);
+      shear_c.x.push_back(t_end), shear_c.y.push_back(ns);
+      note = "from /cracks (no /series/cracks_tension, cracks_shear)";
+    }
+    const bool any = !all_zero(tension.y) || !all_zero(shear_c.y);
+    if (any) {
+      PlotResult r = p.plot("cracks", "broken pore-springs by cause", "time [s]", "count", {tension, shear_c});
+      r.note = note;
+      out.push_back(r);
+    } else {
+      out.push_back(skipped("cracks", "broken pore-springs by cause", "no pore-spring broke"));
+    }
+  }
+
+  {
+    std::string w1, w2;
+    const bool hk = get("kinetic_energy", ek, w1), hs = get("strain_energy", es, w2);
+    std::vector<Curve> c;
+    if (hk) c.push_back({tcut(ek), ek, "kinetic", red});
+    if (hs) c.push_back({tcut(es), es, "strain", blue});
+    if (!c.empty())
+      out.push_back(p.plot("energy", "energies", "time [s]", "energy [J]", c));
+    else
+      out.push_back(skipped("energy", "energies", w1 + "; " + w2));
+  }
+
+  if (!ag.empty()) {
+    const Spectrum s = response_spectrum(tcut(ag), ag, 0.05, spectrum_periods());
+    Curve c{s.period, s.psa, "", purple};
+    for (double& v : c.y) v /= g0;
+    out.push_back(p.plot("spectrum", "elastic response spectrum of the ground acceleration (5% damping)", "period T [s]",
+                         "pseudo-spectral acceleration [g]", {c}, true));
+  } else {
+    out.push_back(skipped("spectrum", "elastic response spectrum", why_ag));
+  }
+
+  {
+    std::string w1, w2;
+    const bool hf = get("platen_force", pf, w1), hd = get("platen_displacement", pd, w2);
+    const Extent e = free_disc_extent(run);
+    if (hf && hd && e.width() > 0 && e.height() > 0) {
+      double thickness = run.meta().thickness;
+      std::string note;
+      if (!(thickness > 0)) {
+        thickness = 1.0;
+        note = "/meta thickness absent: stress per 1 m thickness";
+      }
+      const std::size_t n = std::min(pf.size(), pd.size());
+      Curve c{{}, {}, "", black};
+      double peak = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        c.x.push_back(1000 * pd[k] / e.height());
+        c.y.push_back(pf[k] / (e.width() * thickness) / 1e6);
+        peak = std::max(peak, c.y.back());
+      }
+      PlotResult r = p.plot("stress_strain", "stress–strain (peak " + fmt("%.3g", peak) + " MPa)", "strain [‰]",
+                            "stress [MPa]", {c});
+      r.title = "stress–strain";
+      r.note = note.empty() ? "stress = platen force / (" + fmt("%.4g", e.width()) + " m × " + fmt("%.4g", thickness) +
+                                  " m); strain = platen displacement / " + fmt("%.4g", e.height()) + " m"
+                            : note;
+      out.push_back(r);
+    } else {
+      out.push_back(skipped("stress_strain", "stress–strain", !hf ? w1 : !hd ? w2 : "the specimen has no width or height"));
+    }
+  }
+  return out;
+}
+
+}  // namespace mdem::reports

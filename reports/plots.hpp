@@ -1,0 +1,28 @@
+// Time-series plots of a run with PLplot: ground motion, base shear, drift, hysteresis,
+// cracks by cause, energies, response spectrum and (lab tests) stress–strain.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "reports/damage.hpp"
+#include "reports/run_file.hpp"
+
+namespace mdem::reports {
+
+struct PlotResult {
+  std::string key;    // ground_acceleration, base_shear, drift, hysteresis, cracks, energy, spectrum, stress_strain
+  std::string title;
+  std::string png, svg;  // file names relative to the figure directory; empty when skipped
+  std::string note;      // why it was skipped, or what was assumed
+};
+
+// True when PLplot has the cairo PNG driver (Debian package plplot-driver-cairo);
+// otherwise `why` says what to install.
+bool plplot_available(std::string& why);
+
+// Writes <figdir>/<prefix><key>.png and .svg for each plot whose series is present and not
+// all zero; the others come back with png empty and a note.
+std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary, const std::string& figdir,
+                                   const std::string& prefix);
+
+}  // namespace mdem::reports
