@@ -71,6 +71,9 @@ struct Model {
   std::string scenario_text;          // the input, copied to run.h5 /meta
   Assembly assembly;
   std::vector<Material> materials;    // one per division (assembly.division_names)
+  // Optional extra mass per disc [kg]: superimposed load (floor slab, bridge deck) carried by
+  // the structure; it adds weight and inertia, no stiffness. Empty: none.
+  std::vector<double> added_mass;
   Loads loads;
   Settings settings;
 };

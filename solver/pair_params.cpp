@@ -10,15 +10,18 @@ double series(double a, double b) { return (a + b) > 0.0 ? 2.0 * a * b / (a + b)
 
 }  // namespace
 
-PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints) {
+PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints,
+                          const std::vector<bool>& support_division) {
+  auto is_support = [&](int k) { return static_cast<std::size_t>(k) < support_division.size() && support_division[k]; };
   PairTable table;
   const int d = static_cast<int>(materials.size());
   table.divisions = d;
   table.rows.resize(static_cast<std::size_t>(d * d));
   for (int a = 0; a < d; ++a) {
     for (int b = 0; b < d; ++b) {
-      const Material& ma = materials[a];
-      const Material& mb = materials[b];
+      // A support pairs with the other side's material; two supports never interact.
+      const Material& ma = is_support(a) && !is_support(b) ? materials[b] : materials[a];
+      const Material& mb = is_support(b) && !is_support(a) ? materials[a] : materials[b];
       PairParams p{};
       p.kn_contact = a == b ? ma.kn_contact : series(ma.kn_contact, mb.kn_contact);
       p.ks_contact = a == b ? ma.ks_contact : series(ma.ks_contact, mb.ks_contact);

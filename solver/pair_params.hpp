@@ -26,7 +26,10 @@ struct PairTable {
 
 // Same division: its own material. Different divisions: contacts combine the two element
 // springs in series (each disc contributes half the gap); a bonded joint takes the weaker
-// of the two materials' pore-spring parameters, one by one.
-PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints);
+// of the two materials' pore-spring parameters, one by one. A support division (ground,
+// platens: prescribed, rigid) takes the material of the member it holds, so a rebar is
+// anchored in the ground with the rebar's strength and concrete with the concrete's.
+PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints,
+                          const std::vector<bool>& support_division = {});
 
 }  // namespace mdem::solver

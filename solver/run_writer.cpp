@@ -85,7 +85,9 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim) : impl_(std
   f.write("/bonds/i", b.i);
   f.write("/bonds/j", b.j);
   f.write("/bonds/rest_length", b.rest_length);
-  f.write("/bonds/division", b.division);
+  std::vector<int32_t> bond_division(w.m);
+  for (std::size_t q = 0; q < w.m; ++q) bond_division[q] = std::min(d.division[b.i[q]], d.division[b.j[q]]);
+  f.write("/bonds/division", bond_division);
   std::vector<int32_t> conn(2 * w.m);
   for (std::size_t q = 0; q < w.m; ++q) { conn[2 * q] = b.i[q]; conn[2 * q + 1] = b.j[q]; }
   f.write("/bonds/connectivity", conn, {w.m, 2});
@@ -141,7 +143,7 @@ void RunWriter::write_frame(const Simulation& sim) {
   w.f_rot.append(d.phi.data(), 1);
   w.f_state.append(b.state.data(), 1);
   w.scratch_d.resize(std::max(w.m, 2 * w.n));
-  for (std::size_t q = 0; q < w.m; ++q) w.scratch_d[q] = -b.normal_force[q];  // compression positive
+  for (std::size_t q = 0; q < w.m; ++q) w.scratch_d[q] = -sim.bond_normal_force(q);  // compression positive
   w.f_bond_force.append(w.scratch_d.data(), 1);
   w.scratch_i.clear(); w.scratch_j.clear();
   std::vector<double>& cf = w.scratch_d;
@@ -150,7 +152,7 @@ void RunWriter::write_frame(const Simulation& sim) {
     if (!c.touching[q]) continue;
     w.scratch_i.push_back(c.i[q]);
     w.scratch_j.push_back(c.j[q]);
-    cf.push_back(c.normal_force[q]);
+    cf.push_back(sim.contact_normal_force(q));
   }
   w.f_ci.append(w.scratch_i.data(), w.scratch_i.size());
   w.f_cj.append(w.scratch_j.data(), w.scratch_j.size());

@@ -55,7 +55,8 @@ struct Simulation::Impl {
   void rebuild_contacts();
   void prescribe_supports(double t_now, double t_next);
   void compute_forces();
-  bool watchdog();
+  // worst: the largest step_fraction of this step, reduced in the last kick.
+  bool watchdog(double worst);
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with
   // no spring or contact cannot be unstable (free flight), so it counts only if it has one.
   double step_fraction(int64_t k) const {
@@ -96,18 +97,23 @@ void Simulation::Impl::setup() {
   d.x0 = a.x; d.z0 = a.z; d.x_ref = a.x; d.z_ref = a.z;
   d.phi.assign(n, 0.0); d.vx.assign(n, 0.0); d.vz.assign(n, 0.0); d.omega.assign(n, 0.0);
   d.fx.assign(n, 0.0); d.fz.assign(n, 0.0); d.moment.assign(n, 0.0);
-  d.mass.resize(n); d.inertia.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n);
+  d.mass.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n); d.packed.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
     const double rho_disc = m.density / m.packing_fraction;  // keeps the mass per area ρ·t
     const double r = a.radius[k];
     d.mass[k] = rho_disc * std::numbers::pi * r * r * t;
-    d.inertia[k] = 0.5 * d.mass[k] * r * r;
+    if (k < model.added_mass.size()) d.mass[k] += model.added_mass[k];
     const bool free = a.support[k] == 0;
     d.inv_mass[k] = free ? 1.0 / d.mass[k] : 0.0;
-    d.inv_inertia[k] = free ? 1.0 / d.inertia[k] : 0.0;
+    d.inv_inertia[k] = free ? 2.0 / (d.mass[k] * r * r) : 0.0;
+    d.packed[k] = {d.x[k], d.z[k], 0.0, 0.0, 0.0, r};
   }
-  table = make_pair_table(model.materials, a.joints);
+  // A division whose discs are all supports is a support division (ground, platens).
+  std::vector<bool> support_division(a.division_names.size(), true);
+  for (std::size_t k = 0; k < n; ++k)
+    if (a.support[k] == 0) support_division[static_cast<std::size_t>(a.division[k])] = false;
+  table = make_pair_table(model.materials, a.joints, support_division);
 
   double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
   for (double r : d.radius) { rmin = std::min(rmin, r); rmax = std::max(rmax, r); }
@@ -177,13 +183,11 @@ void Simulation::Impl::create_bonds() {
     b.j.push_back(j);
     b.rest_length.push_back(dist);
     b.params.push_back(table.index(d.division[i], d.division[j]));
-    b.division.push_back(std::min(d.division[i], d.division[j]));
   }
   const std::size_t m = b.i.size();
   b.shear_force.assign(m, 0.0);
   b.state.assign(m, static_cast<uint8_t>(BondState::intact));
-  b.fx.assign(m, 0.0); b.fz.assign(m, 0.0); b.mi.assign(m, 0.0); b.mj.assign(m, 0.0);
-  b.normal_force.assign(m, 0.0);
+  b.force.assign(m, PairForce{0.0, 0.0, 0.0});
   build_incidence(d.size(), b.i, b.j, bond_inc);
 }
 
@@ -208,7 +212,7 @@ void Simulation::Impl::rebuild_contacts() {
   std::swap(c.shear_force, new_shear);
   c.params.resize(w);
   for (std::size_t p = 0; p < w; ++p) c.params[p] = table.index(d.division[c.i[p]], d.division[c.j[p]]);
-  c.fx.resize(w); c.fz.resize(w); c.mi.resize(w); c.mj.resize(w); c.normal_force.resize(w);
+  c.force.resize(w);
   c.touching.resize(w);
   build_incidence(d.size(), c.i, c.j, contact_inc);
   for (std::size_t k = 0; k < d.size(); ++k) { d.x_ref[k] = d.x[k]; d.z_ref[k] = d.z[k]; }
@@ -239,6 +243,7 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
       px += sm.vx * t_next; pz += sm.vz * t_next; vx = sm.vx; vz = sm.vz;
     }
     d.x[k] = px; d.z[k] = pz; d.vx[k] = vx; d.vz[k] = vz; d.omega[k] = 0.0; d.phi[k] = 0.0;
+    d.packed[k] = {px, pz, vx, vz, 0.0, d.radius[k]};
   }
 }
 
@@ -247,32 +252,37 @@ void Simulation::Impl::compute_forces() {
   const int64_t m = static_cast<int64_t>(b.size());
   const int64_t nc = static_cast<int64_t>(c.size());
   const int64_t n = static_cast<int64_t>(d.size());
-  const double* X = d.x.data(); const double* Z = d.z.data();
-  const double* VX = d.vx.data(); const double* VZ = d.vz.data(); const double* W = d.omega.data();
-  const double* R = d.radius.data(); const double* MS = d.mass.data();
+  const Kinematics* K = d.packed.data();
+  const double* MS = d.mass.data();
+  PairForce* BF = b.force.data();
+  PairForce* CF = c.force.data();
   const PairParams* P = table.rows.data();
   int64_t touching = 0;
   const int64_t broken_before = break_count.load(std::memory_order_relaxed);
 
 #pragma omp parallel num_threads(threads)
   {
-    // Pore-springs (eq. 3–7): normal + tangential, rotation included.
-#pragma omp for schedule(static)
+    // Pore-springs (eq. 3–7): normal + tangential, rotation included. Contacts do not read
+    // bond results, so threads go on to them without waiting (nowait).
+#pragma omp for schedule(static) nowait
     for (int64_t q = 0; q < m; ++q) {
-      const int32_t i = b.i[q], j = b.j[q];
+      const Kinematics& ki = K[b.i[q]];
+      const Kinematics& kj = K[b.j[q]];
       const PairParams& p = P[b.params[q]];
       const auto state = static_cast<BondState>(b.state[q]);
-      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      const double dx = kj.x - ki.x, dz = kj.z - ki.z;
       const double dist = std::sqrt(dx * dx + dz * dz);
-      const double nx = dx / dist, nz = dz / dist;
-      const double rvx = VX[j] - VX[i], rvz = VZ[j] - VZ[i];
+      const double inv = 1.0 / dist;
+      const double nx = dx * inv, nz = dz * inv;
+      const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
       const double vn = rvx * nx + rvz * nz;
-      const double vt = -rvx * nz + rvz * nx - W[i] * R[i] - W[j] * R[j];
+      const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
       const laws::PoreSpringResult r =
           laws::pore_spring(p, dist, b.rest_length[q], b.shear_force[q], p.ks_pore * vt * h, state);
       double fn = r.normal, fs = r.shear;
       if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || fn != 0.0)) {
-        const double mred = MS[i] * MS[j] / (MS[i] + MS[j]);
+        const double mi = MS[b.i[q]], mj = MS[b.j[q]];
+        const double mred = mi * mj / (mi + mj);
         fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
         fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
         if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
@@ -281,41 +291,40 @@ void Simulation::Impl::compute_forces() {
         }
       }
       b.shear_force[q] = r.shear;
-      b.normal_force[q] = r.normal;
       if (r.state != state) {
         b.state[q] = static_cast<uint8_t>(r.state);
         const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
         break_buffer[static_cast<std::size_t>(slot)] = static_cast<int32_t>(q);
       }
-      b.fx[q] = fn * nx - fs * nz;
-      b.fz[q] = fn * nz + fs * nx;
-      b.mi[q] = R[i] * fs;
-      b.mj[q] = R[j] * fs;
+      BF[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
     }
 
     // Element springs while discs overlap, Coulomb slip, dashpots.
 #pragma omp for schedule(static) reduction(+ : touching)
     for (int64_t q = 0; q < nc; ++q) {
-      const int32_t i = c.i[q], j = c.j[q];
-      const PairParams& p = P[c.params[q]];
-      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      const Kinematics& ki = K[c.i[q]];
+      const Kinematics& kj = K[c.j[q]];
+      const double dx = kj.x - ki.x, dz = kj.z - ki.z;
       const double dist2 = dx * dx + dz * dz;
-      const double reach = R[i] + R[j];
+      const double reach = ki.radius + kj.radius;
       if (dist2 >= reach * reach) {
-        c.shear_force[q] = 0.0; c.normal_force[q] = 0.0; c.touching[q] = 0;
-        c.fx[q] = 0.0; c.fz[q] = 0.0; c.mi[q] = 0.0; c.mj[q] = 0.0;
+        c.shear_force[q] = 0.0; c.touching[q] = 0;
+        CF[q] = {0.0, 0.0, 0.0};
         continue;
       }
       ++touching;
+      const PairParams& p = P[c.params[q]];
       const double dist = std::sqrt(dist2);
-      const double nx = dx / dist, nz = dz / dist;
-      const double rvx = VX[j] - VX[i], rvz = VZ[j] - VZ[i];
+      const double inv = 1.0 / dist;
+      const double nx = dx * inv, nz = dz * inv;
+      const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
       const double vn = rvx * nx + rvz * nz;
-      const double vt = -rvx * nz + rvz * nx - W[i] * R[i] - W[j] * R[j];
+      const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
       const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
       double fn = -r.compression, fs = r.shear;
       if (p.dashpot_ratio > 0.0) {
-        const double mred = MS[i] * MS[j] / (MS[i] + MS[j]);
+        const double mi = MS[c.i[q]], mj = MS[c.j[q]];
+        const double mred = mi * mj / (mi + mj);
         fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
         fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
         // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
@@ -323,12 +332,8 @@ void Simulation::Impl::compute_forces() {
         if (std::abs(fs) > limit) fs = std::copysign(limit, fs);
       }
       c.shear_force[q] = r.shear;
-      c.normal_force[q] = r.compression;
       c.touching[q] = 1;
-      c.fx[q] = fn * nx - fs * nz;
-      c.fz[q] = fn * nz + fs * nx;
-      c.mi[q] = R[i] * fs;
-      c.mj[q] = R[j] * fs;
+      CF[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
     }
 
     // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
@@ -338,24 +343,25 @@ void Simulation::Impl::compute_forces() {
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
 #pragma omp for schedule(static)
     for (int64_t k = 0; k < n; ++k) {
-      double fx = 0.0, fz = 0.0, mo = 0.0;
+      // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
+      double fx = 0.0, fz = 0.0, fs = 0.0;
       for (int64_t e = bond_inc.offset[k]; e < bond_inc.offset[k + 1]; ++e) {
         const int32_t code = bond_inc.entry[e];
-        const int32_t q = code >> 1;
-        if (code & 1) { fx -= b.fx[q]; fz -= b.fz[q]; mo += b.mj[q]; }
-        else { fx += b.fx[q]; fz += b.fz[q]; mo += b.mi[q]; }
+        const PairForce& f = BF[code >> 1];
+        const double sign = (code & 1) ? -1.0 : 1.0;
+        fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
       }
       for (int64_t e = contact_inc.offset[k]; e < contact_inc.offset[k + 1]; ++e) {
         const int32_t code = contact_inc.entry[e];
-        const int32_t q = code >> 1;
-        if (code & 1) { fx -= c.fx[q]; fz -= c.fz[q]; mo += c.mj[q]; }
-        else { fx += c.fx[q]; fz += c.fz[q]; mo += c.mi[q]; }
+        const PairForce& f = CF[code >> 1];
+        const double sign = (code & 1) ? -1.0 : 1.0;
+        fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
       }
       if (d.support[k] == 0) {
         fx += MS[k] * ax;
         fz += MS[k] * (az - g);
       }
-      d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = mo;
+      d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = K[k].radius * fs;
     }
   }
   interactions += static_cast<double>(m + touching);
@@ -370,7 +376,7 @@ void Simulation::Impl::compute_forces() {
       const uint8_t cause = b.state[static_cast<std::size_t>(q)];
       const int32_t i = b.i[q], j = b.j[q];
       cracks.push_back({time, q, cause, 0.5 * (d.x[i] + d.x[j]), 0.5 * (d.z[i] + d.z[j])});
-      auto& dc = division_cracks[static_cast<std::size_t>(b.division[q])];
+      auto& dc = division_cracks[static_cast<std::size_t>(std::min(d.division[i], d.division[j]))];
       if (cause == static_cast<uint8_t>(BondState::cracked_tension)) { ++dc[0]; ++cracks_tension; }
       else { ++dc[1]; ++cracks_shear; }
     }
@@ -379,13 +385,8 @@ void Simulation::Impl::compute_forces() {
 
 // A disc that moves more than a quarter of its radius in one step, or a non-finite value,
 // means the explicit scheme has gone unstable; a disc far outside the model has escaped.
-bool Simulation::Impl::watchdog() {
+bool Simulation::Impl::watchdog(double worst) {
   const int64_t n = static_cast<int64_t>(d.size());
-  double worst = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : worst)
-  for (int64_t k = 0; k < n; ++k) {
-    worst = std::max(worst, step_fraction(k));
-  }
   const bool check_box = steps % 256 == 0;
   if (worst < 0.25 && !check_box) return true;
   for (int64_t k = 0; k < n; ++k) {
@@ -435,6 +436,7 @@ bool Simulation::step() {
     d.x[k] += h * d.vx[k];
     d.z[k] += h * d.vz[k];
     d.phi[k] += h * d.omega[k];
+    d.packed[k] = {d.x[k], d.z[k], d.vx[k], d.vz[k], d.omega[k], d.radius[k]};
     const double ex = d.x[k] - d.x_ref[k], ez = d.z[k] - d.z_ref[k];
     if (ex * ex + ez * ez > half_skin2) moved_far = 1;
   }
@@ -455,14 +457,16 @@ bool Simulation::step() {
 
   // Second half kick: damping taken semi-implicitly so it never overshoots.
   const double shrink = 1.0 / (1.0 + 0.5 * h * c);
-#pragma omp parallel for schedule(static) num_threads(s.threads)
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(max : worst)
   for (int64_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
     d.vx[k] = (d.vx[k] + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
     d.vz[k] = (d.vz[k] + 0.5 * h * d.fz[k] * d.inv_mass[k]) * shrink;
     d.omega[k] = (d.omega[k] + 0.5 * h * d.moment[k] * d.inv_inertia[k]) * shrink;
+    worst = std::max(worst, s.step_fraction(k));
   }
-  return s.watchdog();
+  return s.watchdog(worst);
 }
 
 double Simulation::time() const { return impl_->time; }
@@ -478,6 +482,26 @@ const std::vector<CrackEvent>& Simulation::cracks() const { return impl_->cracks
 const std::vector<std::array<int64_t, 2>>& Simulation::division_cracks() const { return impl_->division_cracks; }
 const std::string& Simulation::instability() const { return impl_->instability; }
 int64_t Simulation::neighbour_rebuilds() const { return impl_->rebuilds; }
+double Simulation::bond_normal_force(std::size_t q) const {
+  const Impl& s = *impl_;
+  const auto i = static_cast<std::size_t>(s.b.i[q]), j = static_cast<std::size_t>(s.b.j[q]);
+  const double dx = s.d.x[j] - s.d.x[i], dz = s.d.z[j] - s.d.z[i];
+  const double stretch = std::sqrt(dx * dx + dz * dz) - s.b.rest_length[q];
+  const auto state = static_cast<BondState>(s.b.state[q]);
+  if (state != BondState::intact && stretch >= 0.0) return 0.0;  // a crack carries no tension
+  if (state == BondState::intact && stretch > (s.table.rows[s.b.params[q]].beta - 1.0) * s.b.rest_length[q]) return 0.0;
+  return s.table.rows[s.b.params[q]].kn_pore * stretch;
+}
+
+double Simulation::contact_normal_force(std::size_t q) const {
+  const Impl& s = *impl_;
+  if (!s.c.touching[q]) return 0.0;
+  const auto i = static_cast<std::size_t>(s.c.i[q]), j = static_cast<std::size_t>(s.c.j[q]);
+  const double dx = s.d.x[j] - s.d.x[i], dz = s.d.z[j] - s.d.z[i];
+  const double overlap = s.d.radius[i] + s.d.radius[j] - std::sqrt(dx * dx + dz * dz);
+  return overlap > 0.0 ? s.table.rows[s.c.params[q]].kn_contact * overlap : 0.0;
+}
+
 double Simulation::mean_interactions() const {
   return impl_->steps > 0 ? impl_->interactions / static_cast<double>(impl_->steps + 1) : impl_->interactions;
 }
@@ -493,7 +517,8 @@ Observables Simulation::observe() const {
   double ke = 0.0;
   for (std::size_t k = 0; k < d.size(); ++k) {
     if (d.support[k] == 0)
-      ke += 0.5 * d.mass[k] * (d.vx[k] * d.vx[k] + d.vz[k] * d.vz[k]) + 0.5 * d.inertia[k] * d.omega[k] * d.omega[k];
+      ke += 0.5 * d.mass[k] * (d.vx[k] * d.vx[k] + d.vz[k] * d.vz[k] +
+                               0.5 * d.radius[k] * d.radius[k] * d.omega[k] * d.omega[k]);
     if (s.ground_group != 0 && d.support[k] == s.ground_group) o.base_shear += d.fx[k];
     if (s.platen_top != 0 && d.support[k] == s.platen_top) o.platen_force += d.fz[k];
   }
@@ -519,14 +544,14 @@ Observables Simulation::observe() const {
   double se = 0.0;
   for (std::size_t q = 0; q < s.b.size(); ++q) {
     const PairParams& p = s.table.rows[s.b.params[q]];
-    const double fn = s.b.normal_force[q], fs = s.b.shear_force[q];
+    const double fn = bond_normal_force(q), fs = s.b.shear_force[q];
     if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
     if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
   }
   for (std::size_t q = 0; q < s.c.size(); ++q) {
     if (!s.c.touching[q]) continue;
     const PairParams& p = s.table.rows[s.c.params[q]];
-    const double fn = s.c.normal_force[q], fs = s.c.shear_force[q];
+    const double fn = contact_normal_force(q), fs = s.c.shear_force[q];
     if (p.kn_contact > 0.0) se += 0.5 * fn * fn / p.kn_contact;
     if (p.ks_contact > 0.0) se += 0.5 * fs * fs / p.ks_contact;
   }

@@ -5,12 +5,25 @@
 
 namespace mdem::solver {
 
-// One index per disc, SI units. Hot arrays first; ~150 bytes per disc.
+// What a pair's force evaluation reads of each disc, packed in one 48-byte record so a
+// pair costs two cache lines instead of twelve array reads. Refreshed after every drift.
+struct Kinematics {
+  double x, z, vx, vz, omega, radius;
+};
+
+// The result of one pair (bond or contact) for the gather: force on i (j gets −f) and the
+// tangential force whose moment is r·f_s on both discs (24 bytes).
+struct PairForce {
+  double fx, fz, fs;
+};
+
+// One index per disc, SI units; ~190 bytes per disc with the packed kinematics.
 struct Discs {
   std::vector<double> x, z, phi;          // position [m], rotation [rad, counter-clockwise]
   std::vector<double> vx, vz, omega;      // velocities (integer time levels, velocity Verlet)
   std::vector<double> fx, fz, moment;     // resultant force [N] and moment [N·m] on the disc
-  std::vector<double> radius, mass, inertia, inv_mass, inv_inertia;
+  std::vector<double> radius, mass, inv_mass, inv_inertia;  // inertia = m r²/2
+  std::vector<Kinematics> packed;         // copy of x, z, vx, vz, omega, radius for the force loops
   std::vector<double> x0, z0;             // initial position (support motion, output)
   std::vector<double> x_ref, z_ref;       // position at the last neighbour rebuild (skin test)
   std::vector<int32_t> division;
@@ -29,10 +42,7 @@ struct Bonds {
   std::vector<double> shear_force;        // tangential spring force, local frame [N]
   std::vector<uint8_t> state;             // BondState
   std::vector<uint16_t> params;           // index into the pair-parameter table
-  std::vector<int32_t> division;
-  // Per-bond results of the last force pass (gathered per disc in a fixed order).
-  std::vector<double> fx, fz, mi, mj;     // force on i (j gets −f), moments on i and j
-  std::vector<double> normal_force;       // N, tension positive
+  std::vector<PairForce> force;           // results of the last force pass, gathered per disc
 
   std::size_t size() const { return i.size(); }
 };
@@ -42,7 +52,7 @@ struct Contacts {
   std::vector<int32_t> i, j;
   std::vector<double> shear_force;        // tangential history, kept across rebuilds by (i, j)
   std::vector<uint16_t> params;
-  std::vector<double> fx, fz, mi, mj, normal_force;  // normal_force: compression positive, 0 when apart
+  std::vector<PairForce> force;
   std::vector<uint8_t> touching;
 
   std::size_t size() const { return i.size(); }

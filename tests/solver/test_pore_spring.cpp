@@ -44,7 +44,7 @@ TEST(PoreSpring, BreaksByTensionAtTheRightStep) {
   ASSERT_EQ(sim.cracks().size(), 1u);
   EXPECT_EQ(sim.steps(), expected);
   EXPECT_EQ(sim.cracks()[0].cause, static_cast<uint8_t>(solver::BondState::cracked_tension));
-  EXPECT_EQ(sim.bonds().normal_force[0], 0.0);
+  EXPECT_EQ(sim.bond_normal_force(0), 0.0);
 }
 
 TEST(PoreSpring, BreaksByShearAtCoulombLimitAndKeepsTauC) {
@@ -103,6 +103,6 @@ TEST(PoreSpring, CrackedSpringInSimulationCarriesNoTension) {
   solver::Simulation sim(std::move(model));
   while (sim.cracks().empty()) ASSERT_TRUE(sim.step());
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(sim.step());
-  EXPECT_EQ(sim.bonds().normal_force[0], 0.0);  // in tension: nothing
+  EXPECT_EQ(sim.bond_normal_force(0), 0.0);  // in tension: nothing
   EXPECT_NE(sim.bonds().state[0], 0);
 }
