@@ -19,61 +19,9 @@
 #include "solver/laws/contact_spring.hpp"
 #include "solver/laws/pore_spring.hpp"
 #include "solver/neighbours.hpp"
+#include "solver/simulation_impl.hpp"
 
 namespace mdem::solver {
-
-struct Simulation::Impl {
-  Model model;
-  Discs d;
-  Bonds b;
-  Contacts c;
-  PairTable table;
-  CellGrid grid;
-  Incidence bond_inc, contact_inc;
-  TimeStepChoice dt_choice;
-  double dt = 0.0, time = 0.0, skin = 0.0;
-  int64_t steps = 0, rebuilds = 0;
-  double interactions = 0.0;  // running sum of bonds + touching contacts per step
-  int threads = 1;
-  double gravity = 0.0, damping_c = 0.0;
-  std::vector<CrackEvent> cracks;
-  std::vector<std::array<int64_t, 2>> division_cracks;
-  int64_t cracks_tension = 0, cracks_shear = 0;
-  std::vector<int32_t> break_buffer;  // bonds broken in this step (capacity M: each breaks once)
-  std::atomic<int64_t> break_count{0};
-  std::string instability;
-  int ground_group = 0, platen_top = 0, platen_bottom = 0;
-  std::vector<int32_t> top_discs, left_discs, right_discs;
-  double width0 = 1.0;
-  double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
-  // Scratch for neighbour rebuilds (kept to avoid reallocation).
-  std::vector<int32_t> new_i, new_j;
-  std::vector<double> new_shear;
-
-  void setup();
-  void create_bonds();
-  void rebuild_contacts();
-  void prescribe_supports(double t_now, double t_next);
-  void compute_forces();
-  // worst: the largest step_fraction of this step, reduced in the last kick.
-  bool watchdog(double worst);
-  // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with
-  // no spring or contact cannot be unstable (free flight), so it counts only if it has one.
-  double step_fraction(int64_t k) const {
-    if (!std::isfinite(d.x[k]) || !std::isfinite(d.z[k]) || !std::isfinite(d.vx[k]) || !std::isfinite(d.vz[k]))
-      return 1e300;
-    const bool connected = bond_inc.offset[k + 1] > bond_inc.offset[k] || contact_inc.offset[k + 1] > contact_inc.offset[k];
-    if (!connected) return 0.0;
-    return std::max(std::abs(d.vx[k]), std::abs(d.vz[k])) * dt / d.radius[k];
-  }
-  double ground_acc_x(double t) const {
-    return model.loads.ground.x.empty() ? 0.0 : model.loads.ground.x.acc_at(t);
-  }
-  double gravity_at(double t) const {
-    const double ramp = model.loads.gravity_ramp;
-    return ramp > 0.0 && t < ramp ? gravity * t / ramp : gravity;
-  }
-};
 
 namespace {
 
