@@ -54,3 +54,8 @@ endif()
 if(MDEM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# AddressSanitizer + UBSan on every target and the libFuzzer harnesses (clang only; `make sanitize`, `make fuzz`).
+option(MDEM_FUZZ "Sanitize everything (ASan+UBSan) and build the libFuzzer harnesses in fuzz/ (clang)" OFF)
+if(MDEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

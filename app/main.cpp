@@ -1,11 +1,107 @@
-// mdem command line: run, calibrate, report, demo.
+// mdem command line: run, calibrate, report, demo. Bad input: one line on stderr, exit status 2.
 #include <CLI/CLI.hpp>
+
+#include <filesystem>
 #include <iostream>
 
+#include "app/calibrate_command.hpp"
+#include "app/demo_command.hpp"
+#include "app/run_command.hpp"
+#include "mdem/input_error.hpp"
+#include "reports/report.hpp"
+
+namespace {
+
+std::vector<double> parse_times(const std::string& list) {
+  std::vector<double> out;
+  std::stringstream ss(list);
+  for (std::string item; std::getline(ss, item, ',');) {
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw mdem::InputError("--stages: expected times in seconds separated by commas, got \"" + item + "\"");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"mdem — Modified Distinct Element Method for concrete structures under earthquakes"};
+  CLI::App app{"mdem — Modified Distinct Element Method: how concrete structures crack and fail under earthquakes"};
   app.set_version_flag("--version", std::string("mdem ") + MDEM_VERSION);
   app.require_subcommand(1);
+  app.footer("Examples:\n  mdem run scenarios/paper/fig10-rc-short-rebars-sine.yaml -o run.h5 --threads 2\n"
+             "  mdem report run.h5 -o report/\n  mdem calibrate materials/c30.mix.yaml -o c30.material.yaml\n"
+             "  mdem demo -o demo-output");
+
+  mdem::app::RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scenario and write run.h5 (+ run.xdmf for ParaView)");
+  auto* run_scenario = run_cmd->add_option("scenario", run.scenario, "scenario.yaml (not with --resume)")
+                           ->check(CLI::ExistingFile);
+  auto* run_output = run_cmd->add_option("-o,--output", run.output, "output file")->capture_default_str();
+  run_cmd->add_option("--resume", run.resume, "continue an interrupted or killed run: its run.h5 (the scenario, "
+                                              "output and end time are the run's own)")
+      ->excludes(run_scenario)
+      ->excludes(run_output);
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
+                      "checkpoint into OUTPUT.checkpoint every N steps (20000) or wall time (30s, 10min, 1h); off")
+      ->capture_default_str();
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any count)")
+      ->check(CLI::Range(1, 1024));
+  run_cmd->add_option("--duration", run.duration, "simulated time in seconds, instead of the scenario's")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+
+  mdem::app::CalibrateArgs cal;
+  auto* cal_cmd = app.add_subcommand("calibrate", "Fit micro-parameters to a concrete mix (writes material.yaml)");
+  cal_cmd->add_option("mix", cal.mix, "mix.yaml")->required()->check(CLI::ExistingFile);
+  cal_cmd->add_option("-o,--output", cal.output, "material.yaml to write")->required();
+  cal_cmd->add_option("--threads", cal.threads, "threads (independent virtual tests in parallel)")
+      ->check(CLI::Range(1, 1024));
+  cal_cmd->add_option("--seeds", cal.seeds, "packing seeds (default: as in mix.yaml)")->check(CLI::Range(1, 100));
+  cal_cmd->add_flag("--strict", cal.strict, "exit 1 when a target cannot be reached");
+
+  std::vector<std::string> report_inputs;
+  std::string report_out = "report";
+  std::string stages;
+  bool no_pdf = false, no_animation = false;
+  auto* rep_cmd = app.add_subcommand("report", "Damage report (HTML, figures, summary.json) from one or more run.h5");
+  rep_cmd->add_option("runs", report_inputs, "run.h5 files (several: side by side)")->required();
+  rep_cmd->add_option("-o,--output", report_out, "output folder")->capture_default_str();
+  rep_cmd->add_option("--stages", stages, "stage times in seconds, e.g. 0.1,0.2,0.5 (default: automatic)");
+  rep_cmd->add_flag("--no-pdf", no_pdf, "skip report.pdf");
+  rep_cmd->add_flag("--no-animation", no_animation, "skip the crack animation");
+
+  mdem::app::DemoArgs demo;
+  auto* demo_cmd = app.add_subcommand("demo", "Calibrated material + RC pier under El Centro + report, on bundled defaults");
+  demo_cmd->add_option("-o,--output", demo.output, "output folder")->capture_default_str();
+  demo_cmd->add_option("--threads", demo.threads, "threads")->check(CLI::Range(1, 1024));
+  demo_cmd->add_option("--duration", demo.duration, "simulated time in seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run_cmd) return mdem::app::run_command(run);
+    if (*cal_cmd) return mdem::app::calibrate_command(cal);
+    if (*rep_cmd) {
+      mdem::reports::ReportOptions opt;
+      opt.stage_times = parse_times(stages);
+      opt.pdf = !no_pdf;
+      opt.animation = !no_animation;
+      mdem::reports::generate_report(report_inputs, report_out, opt);
+      std::cout << "wrote " << (std::filesystem::path(report_out) / "report.html").string() << "\n";
+      return 0;
+    }
+    if (*demo_cmd) return mdem::app::demo_command(demo);
+  } catch (const mdem::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mdem: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

@@ -146,6 +146,7 @@ struct RunFile::Impl {
     Handle space(H5Dget_space(d.get()), H5Sclose);
     if (H5Tis_variable_str(ftype.get()) > 0) {
       Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_cset(mem.get(), H5Tget_cset(ftype.get()));  // UTF-8 and ASCII do not convert
       H5Tset_size(mem.get(), H5T_VARIABLE);
       std::vector<char*> buf(static_cast<std::size_t>(n), nullptr);
       if (H5Dread(d.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
@@ -155,6 +156,7 @@ struct RunFile::Impl {
     } else {
       std::size_t size = H5Tget_size(ftype.get());
       Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_cset(mem.get(), H5Tget_cset(ftype.get()));  // UTF-8 and ASCII do not convert
       H5Tset_size(mem.get(), size);
       std::vector<char> buf(static_cast<std::size_t>(n) * size, '\0');
       if (H5Dread(d.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
@@ -178,6 +180,7 @@ struct RunFile::Impl {
     if (H5Tget_class(ftype.get()) != H5T_STRING) return std::nullopt;
     if (H5Tis_variable_str(ftype.get()) > 0) {
       Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_cset(mem.get(), H5Tget_cset(ftype.get()));  // UTF-8 and ASCII do not convert
       H5Tset_size(mem.get(), H5T_VARIABLE);
       char* s = nullptr;
       if (H5Aread(a.get(), mem.get(), &s) < 0) return std::nullopt;
@@ -188,6 +191,7 @@ struct RunFile::Impl {
     }
     std::size_t size = H5Tget_size(ftype.get());
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_cset(mem.get(), H5Tget_cset(ftype.get()));  // UTF-8 and ASCII do not convert
     H5Tset_size(mem.get(), size);
     std::string buf(size, '\0');
     if (H5Aread(a.get(), mem.get(), buf.data()) < 0) return std::nullopt;

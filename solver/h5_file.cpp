@@ -1,6 +1,7 @@
 // RAII helpers over the HDF5 C API (see h5_file.hpp).
 #include "solver/h5_file.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mdem::solver::h5 {
@@ -14,7 +15,7 @@ hid_t checked(hid_t id, const std::string& what) {
   return id;
 }
 
-// Opens (or creates) the attribute holder: "/" and groups.
+// Opens the attribute holder: "/" and groups.
 hid_t open_object(hid_t file, const std::string& object) {
   return checked(H5Oopen(file, object.c_str(), H5P_DEFAULT), "open " + object);
 }
@@ -31,25 +32,77 @@ void write_attr(hid_t file, const std::string& object, const std::string& name, 
   check(st, "write attribute " + object + "@" + name);
 }
 
-}  // namespace
-
-File::File(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
-  id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id_ < 0) throw std::runtime_error("cannot create " + path + " (is the folder writable?)");
+// Opens an attribute if it exists; -1 otherwise.
+hid_t open_attr(hid_t file, const std::string& object, const std::string& name) {
+  if (file < 0 || H5Aexists_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return -1;
+  return H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
 }
 
-File::~File() { close(); }
+template <typename T>
+std::optional<T> read_number_attr(hid_t file, const std::string& object, const std::string& name, hid_t mem_type,
+                                  H5T_class_t want) {
+  const hid_t a = open_attr(file, object, name);
+  if (a < 0) return std::nullopt;
+  std::optional<T> out;
+  const hid_t type = H5Aget_type(a);
+  const hid_t space = H5Aget_space(a);
+  T v{};
+  const H5T_class_t cls = H5Tget_class(type);
+  if ((cls == want || cls == H5T_INTEGER || cls == H5T_FLOAT) && H5Sget_simple_extent_npoints(space) == 1 &&
+      H5Aread(a, mem_type, &v) >= 0)
+    out = v;
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(a);
+  return out;
+}
 
-void File::close() {
-  if (id_ >= 0) {
-    H5Fclose(id_);
-    id_ = -1;
+hid_t utf8_string_type() {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+
+}  // namespace
+
+void init() {
+  static const bool once = [] {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)once;
+}
+
+File::File(const std::string& path, Mode mode) { open(path, mode); }
+
+File::~File() {
+  if (id_ >= 0) H5Fclose(id_);  // errors here cannot be reported; close() reports them
+}
+
+void File::open(const std::string& path, Mode mode) {
+  if (id_ >= 0) close();
+  init();
+  path_ = path;
+  if (mode == Mode::create) {
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw std::runtime_error("cannot create " + path + " (is the folder writable?)");
+  } else {
+    id_ = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+    if (id_ < 0) throw std::runtime_error("cannot open " + path + " as HDF5 (damaged, truncated or in use?)");
   }
 }
 
+void File::close() {
+  if (id_ < 0) return;
+  const herr_t st = H5Fclose(id_);
+  id_ = -1;
+  check(st, "close " + path_ + " (disk full or I/O error?)");
+}
+
 void File::flush() {
-  if (id_ >= 0) H5Fflush(id_, H5F_SCOPE_GLOBAL);
+  if (id_ >= 0) check(H5Fflush(id_, H5F_SCOPE_GLOBAL), "flush " + path_ + " (disk full or I/O error?)");
 }
 
 void File::group(const std::string& path) {
@@ -59,11 +112,14 @@ void File::group(const std::string& path) {
 }
 
 void File::attr(const std::string& object, const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hid_t type = utf8_string_type();
   const char* p = value.c_str();
-  write_attr(id_, object, name, type, &p);
+  try {
+    write_attr(id_, object, name, type, &p);
+  } catch (...) {
+    H5Tclose(type);
+    throw;
+  }
   H5Tclose(type);
 }
 
@@ -75,12 +131,71 @@ void File::attr(const std::string& object, const std::string& name, int64_t valu
   write_attr(id_, object, name, H5T_NATIVE_INT64, &value);
 }
 
+std::optional<std::string> File::attr_string(const std::string& object, const std::string& name) const {
+  const hid_t a = open_attr(id_, object, name);
+  if (a < 0) return std::nullopt;
+  std::optional<std::string> out;
+  const hid_t type = H5Aget_type(a);
+  if (H5Tget_class(type) == H5T_STRING) {
+    if (H5Tis_variable_str(type) > 0) {
+      const hid_t mem = utf8_string_type();
+      char* p = nullptr;
+      if (H5Aread(a, mem, &p) >= 0 && p) {
+        out = std::string(p);
+        H5free_memory(p);
+      }
+      H5Tclose(mem);
+    } else {
+      std::string s(H5Tget_size(type), '\0');
+      if (H5Aread(a, type, s.data()) >= 0) out = s.substr(0, s.find('\0'));
+    }
+  }
+  H5Tclose(type);
+  H5Aclose(a);
+  return out;
+}
+
+std::optional<double> File::attr_double(const std::string& object, const std::string& name) const {
+  return read_number_attr<double>(id_, object, name, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+}
+
+std::optional<int64_t> File::attr_int(const std::string& object, const std::string& name) const {
+  return read_number_attr<int64_t>(id_, object, name, H5T_NATIVE_INT64, H5T_INTEGER);
+}
+
+bool File::exists(const std::string& path) const {
+  if (id_ < 0 || path.empty() || path[0] != '/') return false;
+  for (std::size_t p = path.find('/', 1);; p = path.find('/', p + 1)) {
+    const std::string part = path.substr(0, p);
+    if (H5Lexists(id_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (p == std::string::npos) return true;
+  }
+}
+
+void File::remove(const std::string& path) {
+  if (!exists(path)) return;
+  check(H5Ldelete(id_, path.c_str(), H5P_DEFAULT), "remove " + path);
+}
+
+std::vector<hsize_t> File::dims(const std::string& path) const {
+  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t sp = H5Dget_space(ds);
+  const int rank = H5Sget_simple_extent_ndims(sp);
+  std::vector<hsize_t> d(static_cast<std::size_t>(std::max(rank, 0)));
+  if (rank > 0) H5Sget_simple_extent_dims(sp, d.data(), nullptr);
+  H5Sclose(sp);
+  H5Dclose(ds);
+  if (rank < 0) throw std::runtime_error("HDF5: cannot read the shape of " + path);
+  return d;
+}
+
 template <typename T>
-void File::write(const std::string& path, const std::vector<T>& data, std::vector<hsize_t> dims) {
+void File::write(const std::string& path, const std::vector<T>& data, std::vector<hsize_t> dims, bool compress) {
   if (dims.empty()) dims = {static_cast<hsize_t>(data.size())};
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  if (data.size() > 4096) {
+  if (compress && data.size() > 4096) {
     std::vector<hsize_t> chunk = dims;
     chunk[0] = std::min<hsize_t>(dims[0], 65536);
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
@@ -89,21 +204,39 @@ void File::write(const std::string& path, const std::vector<T>& data, std::vecto
   const hid_t ds = H5Dcreate2(id_, path.c_str(), native_type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   herr_t st = ds >= 0 ? 0 : -1;
   if (ds >= 0 && !data.empty()) st = H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  if (ds >= 0) H5Dclose(ds);
+  if (ds >= 0 && H5Dclose(ds) < 0) st = -1;
   H5Pclose(dcpl);
   H5Sclose(space);
-  check(st, "write " + path);
+  check(st, "write " + path + " (disk full?)");
 }
 
-template void File::write<double>(const std::string&, const std::vector<double>&, std::vector<hsize_t>);
-template void File::write<int32_t>(const std::string&, const std::vector<int32_t>&, std::vector<hsize_t>);
-template void File::write<int64_t>(const std::string&, const std::vector<int64_t>&, std::vector<hsize_t>);
-template void File::write<uint8_t>(const std::string&, const std::vector<uint8_t>&, std::vector<hsize_t>);
+template <typename T>
+std::vector<T> File::read(const std::string& path) const {
+  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t sp = H5Dget_space(ds);
+  const hssize_t n = H5Sget_simple_extent_npoints(sp);
+  std::vector<T> out(n > 0 ? static_cast<std::size_t>(n) : 0);
+  herr_t st = n >= 0 ? 0 : -1;
+  if (n > 0) st = H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(sp);
+  H5Dclose(ds);
+  check(st, "read " + path);
+  return out;
+}
+
+#define MDEM_H5_INSTANTIATE(T)                                                                          \
+  template void File::write<T>(const std::string&, const std::vector<T>&, std::vector<hsize_t>, bool); \
+  template std::vector<T> File::read<T>(const std::string&) const;
+MDEM_H5_INSTANTIATE(double)
+MDEM_H5_INSTANTIATE(int32_t)
+MDEM_H5_INSTANTIATE(int64_t)
+MDEM_H5_INSTANTIATE(uint8_t)
+MDEM_H5_INSTANTIATE(uint16_t)
+#undef MDEM_H5_INSTANTIATE
 
 void File::write_strings(const std::string& path, const std::vector<std::string>& data) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hid_t type = utf8_string_type();
   std::vector<const char*> ptrs;
   for (const auto& s : data) ptrs.push_back(s.c_str());
   const hsize_t n = data.size();
@@ -111,10 +244,34 @@ void File::write_strings(const std::string& path, const std::vector<std::string>
   const hid_t ds = H5Dcreate2(id_, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   herr_t st = ds >= 0 ? 0 : -1;
   if (ds >= 0 && n > 0) st = H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
-  if (ds >= 0) H5Dclose(ds);
+  if (ds >= 0 && H5Dclose(ds) < 0) st = -1;
   H5Sclose(space);
   H5Tclose(type);
-  check(st, "write " + path);
+  check(st, "write " + path + " (disk full?)");
+}
+
+std::vector<std::string> File::read_strings(const std::string& path) const {
+  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t ftype = H5Dget_type(ds);
+  const hid_t sp = H5Dget_space(ds);
+  const hssize_t n = H5Sget_simple_extent_npoints(sp);
+  std::vector<std::string> out;
+  herr_t st = n >= 0 && H5Tget_class(ftype) == H5T_STRING && H5Tis_variable_str(ftype) > 0 ? 0 : -1;
+  if (st >= 0 && n > 0) {
+    const hid_t mem = utf8_string_type();
+    std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
+    st = H5Dread(ds, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
+    if (st >= 0)
+      for (char* p : ptrs) out.emplace_back(p ? p : "");
+    if (st >= 0) H5Dvlen_reclaim(mem, sp, H5P_DEFAULT, ptrs.data());
+    H5Tclose(mem);
+  }
+  H5Sclose(sp);
+  H5Tclose(ftype);
+  H5Dclose(ds);
+  check(st, "read strings " + path);
+  return out;
 }
 
 template <typename T>
@@ -122,7 +279,7 @@ Appendable Appendable::create(File& f, const std::string& path, std::vector<hsiz
                               bool compress) {
   Appendable a;
   a.row_ = row;
-  a.type_ = native_type<T>();
+  a.path_ = path;
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(chunk_rows, 1)};
   for (hsize_t r : row) {
     dims.push_back(r);
@@ -146,7 +303,7 @@ Appendable Appendable::create(File& f, const std::string& path, std::vector<hsiz
     H5Pset_shuffle(dcpl);
     H5Pset_deflate(dcpl, 3);
   }
-  a.dset_ = H5Dcreate2(f.id(), path.c_str(), a.type_, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  a.dset_ = H5Dcreate2(f.id(), path.c_str(), native_type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   H5Pclose(dcpl);
   H5Sclose(space);
   checked(a.dset_, "create " + path);
@@ -158,21 +315,45 @@ template Appendable Appendable::create<int32_t>(File&, const std::string&, std::
 template Appendable Appendable::create<int64_t>(File&, const std::string&, std::vector<hsize_t>, hsize_t, bool);
 template Appendable Appendable::create<uint8_t>(File&, const std::string&, std::vector<hsize_t>, hsize_t, bool);
 
+Appendable Appendable::open(File& f, const std::string& path) {
+  Appendable a;
+  a.path_ = path;
+  if (!f.exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  a.dset_ = checked(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t sp = H5Dget_space(a.dset_);
+  const int rank = H5Sget_simple_extent_ndims(sp);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0))), maxdims(dims.size());
+  if (rank > 0) H5Sget_simple_extent_dims(sp, dims.data(), maxdims.data());
+  H5Sclose(sp);
+  if (rank < 1 || maxdims[0] != H5S_UNLIMITED) throw std::runtime_error("HDF5: " + path + " is not extendible");
+  a.rows_ = dims[0];
+  a.row_.assign(dims.begin() + 1, dims.end());
+  return a;
+}
+
 Appendable::~Appendable() {
   if (dset_ >= 0) H5Dclose(dset_);
 }
 
-Appendable::Appendable(Appendable&& o) noexcept : dset_(o.dset_), type_(o.type_), row_(std::move(o.row_)), rows_(o.rows_) {
+Appendable::Appendable(Appendable&& o) noexcept
+    : dset_(o.dset_), path_(std::move(o.path_)), row_(std::move(o.row_)), rows_(o.rows_) {
   o.dset_ = -1;
 }
 
 Appendable& Appendable::operator=(Appendable&& o) noexcept {
   if (this != &o) {
     if (dset_ >= 0) H5Dclose(dset_);
-    dset_ = o.dset_; type_ = o.type_; row_ = std::move(o.row_); rows_ = o.rows_;
+    dset_ = o.dset_; path_ = std::move(o.path_); row_ = std::move(o.row_); rows_ = o.rows_;
     o.dset_ = -1;
   }
   return *this;
+}
+
+void Appendable::close() {
+  if (dset_ < 0) return;
+  const herr_t st = H5Dclose(dset_);
+  dset_ = -1;
+  check(st, "write " + path_ + " (disk full?)");
 }
 
 template <typename T>
@@ -184,14 +365,14 @@ void Appendable::append(const T* data, hsize_t rows) {
     start.push_back(0);
     count.push_back(r);
   }
-  check(H5Dset_extent(dset_, dims.data()), "extend dataset");
+  check(H5Dset_extent(dset_, dims.data()), "extend " + path_);
   const hid_t fspace = H5Dget_space(dset_);
   H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   const hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
   const herr_t st = H5Dwrite(dset_, native_type<T>(), mspace, fspace, H5P_DEFAULT, data);
   H5Sclose(mspace);
   H5Sclose(fspace);
-  check(st, "append to dataset (disk full?)");
+  check(st, "append to " + path_ + " (disk full?)");
   rows_ += rows;
 }
 
@@ -199,5 +380,13 @@ template void Appendable::append<double>(const double*, hsize_t);
 template void Appendable::append<int32_t>(const int32_t*, hsize_t);
 template void Appendable::append<int64_t>(const int64_t*, hsize_t);
 template void Appendable::append<uint8_t>(const uint8_t*, hsize_t);
+
+void Appendable::truncate(hsize_t rows) {
+  if (rows > rows_) throw std::runtime_error("HDF5: " + path_ + " has fewer rows than the checkpoint says");
+  std::vector<hsize_t> dims{rows};
+  dims.insert(dims.end(), row_.begin(), row_.end());
+  check(H5Dset_extent(dset_, dims.data()), "cut back " + path_);
+  rows_ = rows;
+}
 
 }  // namespace mdem::solver::h5

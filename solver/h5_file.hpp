@@ -1,9 +1,11 @@
-// Thin RAII layer over the HDF5 C API: just what the run writer needs (extendible, chunked,
-// compressed datasets appended row by row; attributes; string arrays).
+// Thin RAII layer over the HDF5 C API: what the run writer and checkpoints need (extendible,
+// chunked, compressed datasets appended row by row and cut back on resume; attributes; string
+// arrays; whole-dataset reads). Every failure is a std::runtime_error naming the object.
 #pragma once
 #include <hdf5.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,15 +16,26 @@ template <> inline hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
 template <> inline hid_t native_type<int32_t>() { return H5T_NATIVE_INT32; }
 template <> inline hid_t native_type<int64_t>() { return H5T_NATIVE_INT64; }
 template <> inline hid_t native_type<uint8_t>() { return H5T_NATIVE_UINT8; }
+template <> inline hid_t native_type<uint16_t>() { return H5T_NATIVE_UINT16; }
+
+// Call before any other HDF5 function: switches off HDF5's own error printing (we report errors
+// once, ourselves) and its clean-up at exit, which crashes on a file whose close failed (disk
+// full); our files are always closed, or deliberately abandoned, before exit.
+void init();
 
 class File {
  public:
+  enum class Mode { create, read, write };  // create truncates; write opens an existing file
   File() = default;
-  explicit File(const std::string& path);  // create (truncate); throws std::runtime_error
+  explicit File(const std::string& path, Mode mode = Mode::create);  // throws std::runtime_error
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
   hid_t id() const { return id_; }
+  bool is_open() const { return id_ >= 0; }
+  const std::string& path() const { return path_; }
+  void open(const std::string& path, Mode mode);
+  // Both throw when HDF5 cannot write its buffers (disk full, I/O error).
   void flush();
   void close();
 
@@ -30,14 +43,30 @@ class File {
   void attr(const std::string& object, const std::string& name, const std::string& value);
   void attr(const std::string& object, const std::string& name, double value);
   void attr(const std::string& object, const std::string& name, int64_t value);
+  // Absent (or of another kind) → nullopt.
+  std::optional<std::string> attr_string(const std::string& object, const std::string& name) const;
+  std::optional<double> attr_double(const std::string& object, const std::string& name) const;
+  std::optional<int64_t> attr_int(const std::string& object, const std::string& name) const;
 
-  // Fixed-size datasets written once.
+  // True when every component of the path exists ("/a/b" checks "/a", then "/a/b").
+  bool exists(const std::string& path) const;
+  // Unlinks an object (its space is not reclaimed inside the file).
+  void remove(const std::string& path);
+  std::vector<hsize_t> dims(const std::string& path) const;
+
+  // Fixed-size datasets written once; large ones are chunked and, if compress, deflated.
   template <typename T>
-  void write(const std::string& path, const std::vector<T>& data, std::vector<hsize_t> dims = {});
+  void write(const std::string& path, const std::vector<T>& data, std::vector<hsize_t> dims = {},
+             bool compress = true);
   void write_strings(const std::string& path, const std::vector<std::string>& data);
+  // Whole dataset, converted to T; throws when missing or unreadable.
+  template <typename T>
+  std::vector<T> read(const std::string& path) const;
+  std::vector<std::string> read_strings(const std::string& path) const;
 
  private:
   hid_t id_ = -1;
+  std::string path_;
 };
 
 // A dataset that grows along its first axis; `row` is the shape of one row (empty for 1-D).
@@ -47,6 +76,8 @@ class Appendable {
   template <typename T>
   static Appendable create(File& f, const std::string& path, std::vector<hsize_t> row, hsize_t chunk_rows,
                            bool compress);
+  // An existing extendible dataset, positioned after its last row.
+  static Appendable open(File& f, const std::string& path);
   ~Appendable();
   Appendable(Appendable&& o) noexcept;
   Appendable& operator=(Appendable&& o) noexcept;
@@ -56,10 +87,16 @@ class Appendable {
   // Appends `rows` rows stored contiguously at data.
   template <typename T>
   void append(const T* data, hsize_t rows);
+  // Cuts the dataset back to its first `rows` rows (resume after a checkpoint).
+  void truncate(hsize_t rows);
+  // Closes the dataset; throws when its buffered chunks cannot be written.
+  void close();
   hsize_t rows() const { return rows_; }
+  const std::string& path() const { return path_; }
 
  private:
-  hid_t dset_ = -1, type_ = -1;
+  hid_t dset_ = -1;
+  std::string path_;
   std::vector<hsize_t> row_;
   hsize_t rows_ = 0;
 };

@@ -1,12 +1,22 @@
-// run.h5 writer (docs/output.md) and its XDMF companion.
+// run.h5 writer (docs/output.md), its checkpoints (docs/robustness.md) and its XDMF companion.
 #include "solver/run_writer.hpp"
 
+#include <fcntl.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <linux/fs.h>
+#endif
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "solver/h5_file.hpp"
 
@@ -23,32 +33,152 @@ std::string iso_now() {
   return buf;
 }
 
+[[noreturn]] void fail_errno(const std::string& what) {
+  throw std::runtime_error(what + ": " + std::strerror(errno));
+}
+
+// Appendable datasets, in one table so that checkpoints and resumes treat them all alike.
+enum Set : std::size_t {
+  f_time, f_pos, f_vel, f_rot, f_state, f_bond_force, f_contact_offset, f_ci, f_cj, f_cf,
+  s_ct, s_cs, s_div_t, s_div_s, k_time, k_bond, k_cause, k_x, k_z, s_first  // then the double series
+};
+const char* const kSetPaths[] = {
+    "/frames/time", "/frames/position", "/frames/velocity", "/frames/rotation", "/frames/bond_state",
+    "/frames/bond_normal_force", "/frames/contact_offset", "/frames/contact_i", "/frames/contact_j",
+    "/frames/contact_normal_force", "/series/cracks_tension", "/series/cracks_shear",
+    "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
+    "/cracks/cause", "/cracks/x", "/cracks/z"};
+const char* const kSeriesNames[] = {"time", "ground_acceleration", "ground_displacement", "base_shear",
+                                    "top_displacement", "kinetic_energy", "strain_energy", "platen_force",
+                                    "platen_displacement", "lateral_strain"};
+constexpr std::size_t kSeriesCount = std::size(kSeriesNames);
+
+}  // namespace
+
+void copy_file(const std::string& from, const std::string& to, bool durable) {
+  const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) fail_errno("cannot read " + from);
+  const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (out < 0) {
+    ::close(in);
+    fail_errno("cannot create " + to);
+  }
+  auto fail = [&](const std::string& what) {
+    const int e = errno;
+    ::close(in);
+    ::close(out);
+    errno = e;
+    fail_errno(what);
+  };
+  bool copied = false;
+#if defined(__linux__) && defined(FICLONE)
+  copied = ::ioctl(out, FICLONE, in) == 0;  // btrfs, XFS: instant, shares the blocks
+#endif
+#ifdef __linux__
+  if (!copied) {
+    for (;;) {
+      const ssize_t n = ::copy_file_range(in, nullptr, out, nullptr, 1 << 30, 0);
+      if (n == 0) { copied = true; break; }
+      if (n > 0) continue;
+      if (errno == EINTR) continue;
+      if (errno == EXDEV || errno == ENOSYS || errno == EINVAL || errno == EOPNOTSUPP) break;
+      fail("cannot copy " + from + " to " + to);
+    }
+    if (!copied && (::lseek(in, 0, SEEK_SET) < 0 || ::ftruncate(out, 0) != 0 || ::lseek(out, 0, SEEK_SET) < 0))
+      fail("cannot copy " + from + " to " + to);
+  }
+#endif
+  if (!copied) {
+    std::vector<char> buf(1 << 20);
+    for (;;) {
+      const ssize_t n = ::read(in, buf.data(), buf.size());
+      if (n == 0) break;
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        fail("cannot read " + from);
+      }
+      for (ssize_t done = 0; done < n;) {
+        const ssize_t w = ::write(out, buf.data() + done, static_cast<std::size_t>(n - done));
+        if (w < 0) {
+          if (errno == EINTR) continue;
+          fail("cannot write " + to);
+        }
+        done += w;
+      }
+    }
+  }
+  if (durable && ::fsync(out) != 0) fail("cannot sync " + to + " to disk");
+  ::close(in);
+  if (::close(out) != 0) fail_errno("cannot write " + to);
+}
+
+void durable_rename(const std::string& from, const std::string& to) {
+  if (std::rename(from.c_str(), to.c_str()) != 0) fail_errno("cannot rename " + from + " to " + to);
+  std::filesystem::path folder = std::filesystem::absolute(to).parent_path();
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {  // best effort: some file systems refuse fsync on folders
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+namespace {
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail_errno("cannot open " + path);
+  const int st = ::fsync(fd);
+  const int e = errno;
+  ::close(fd);
+  errno = e;
+  if (st != 0) fail_errno("cannot sync " + path + " to disk");
+}
+
 }  // namespace
 
 struct RunWriter::Impl {
-  explicit Impl(const std::string& path) : final_path(path), partial_path(path + ".partial"), file(partial_path) {}
-  std::string final_path, partial_path;
+  explicit Impl(const std::string& path)
+      : final_path(path), partial_path(path + ".partial"), checkpoint_path(path + ".checkpoint") {}
+  std::string final_path, partial_path, checkpoint_path;
   h5::File file;
   std::size_t n = 0, m = 0, divisions = 0;
-  h5::Appendable f_time, f_pos, f_vel, f_rot, f_state, f_bond_force, f_contact_offset, f_ci, f_cj, f_cf;
+  std::vector<h5::Appendable> sets;  // indexed by Set, then s_first + series index
   int64_t contacts_written = 0;
+  int64_t last_frame_step = -1;
   // Series: one buffer per dataset, flushed every kSeriesBuffer rows.
-  std::vector<std::string> series_names;
-  std::vector<h5::Appendable> series_sets;
   std::vector<std::vector<double>> series_rows;
-  h5::Appendable s_ct, s_cs, s_div_t, s_div_s;
   std::vector<int64_t> rows_ct, rows_cs, rows_div_t, rows_div_s;
-  h5::Appendable k_time, k_bond, k_cause, k_x, k_z;
   std::size_t cracks_written = 0;
   std::vector<double> scratch_d;
-  std::vector<uint8_t> scratch_u;
   std::vector<int32_t> scratch_i, scratch_j;
+  std::vector<std::string> warnings;
 
+  h5::Appendable& set(std::size_t k) { return sets[k]; }
+  std::vector<std::string> set_paths() const {
+    std::vector<std::string> p(std::begin(kSetPaths), std::end(kSetPaths));
+    for (const char* s : kSeriesNames) p.push_back(std::string("/series/") + s);
+    return p;
+  }
+  std::vector<int64_t> set_rows() const {
+    std::vector<int64_t> r;
+    for (const auto& s : sets) r.push_back(static_cast<int64_t>(s.rows()));
+    return r;
+  }
+  void open_sets() {
+    sets.clear();
+    for (const auto& p : set_paths()) sets.push_back(h5::Appendable::open(file, p));
+  }
+  void close_sets() {
+    for (auto& s : sets) s.close();
+  }
   void flush_series();
+  void write_cracks(const Simulation& sim);
 };
 
-RunWriter::RunWriter(const std::string& path, const Simulation& sim) : impl_(std::make_unique<Impl>(path)) {
+RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path)
+    : impl_(std::make_unique<Impl>(path)) {
   Impl& w = *impl_;
+  w.file.open(w.partial_path, h5::File::Mode::create);
   h5::File& f = w.file;
   const Discs& d = sim.discs();
   const Bonds& b = sim.bonds();
@@ -61,6 +191,7 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim) : impl_(std
     f.group(g);
   f.attr("/meta", "version", std::string(MDEM_VERSION));
   f.attr("/meta", "scenario", model.scenario_text);
+  if (!scenario_path.empty()) f.attr("/meta", "scenario_path", scenario_path);
   f.attr("/meta", "scenario_name", model.name);
   f.attr("/meta", "seed", static_cast<int64_t>(model.settings.seed));
   f.attr("/meta", "dt", sim.dt());
@@ -93,40 +224,82 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim) : impl_(std
   f.write("/bonds/connectivity", conn, {w.m, 2});
 
   using h5::Appendable;
-  w.f_time = Appendable::create<double>(f, "/frames/time", {}, 64, false);
-  w.f_pos = Appendable::create<double>(f, "/frames/position", {w.n, 2}, 1, true);
-  w.f_vel = Appendable::create<double>(f, "/frames/velocity", {w.n, 2}, 1, true);
-  w.f_rot = Appendable::create<double>(f, "/frames/rotation", {w.n}, 1, true);
-  w.f_state = Appendable::create<uint8_t>(f, "/frames/bond_state", {w.m}, 1, true);
-  w.f_bond_force = Appendable::create<double>(f, "/frames/bond_normal_force", {w.m}, 1, true);
-  w.f_contact_offset = Appendable::create<int64_t>(f, "/frames/contact_offset", {}, 64, false);
-  w.f_ci = Appendable::create<int32_t>(f, "/frames/contact_i", {}, 65536, true);
-  w.f_cj = Appendable::create<int32_t>(f, "/frames/contact_j", {}, 65536, true);
-  w.f_cf = Appendable::create<double>(f, "/frames/contact_normal_force", {}, 65536, true);
+  auto& S = w.sets;
+  S.resize(s_first + kSeriesCount);
+  S[f_time] = Appendable::create<double>(f, kSetPaths[f_time], {}, 64, false);
+  S[f_pos] = Appendable::create<double>(f, kSetPaths[f_pos], {w.n, 2}, 1, true);
+  S[f_vel] = Appendable::create<double>(f, kSetPaths[f_vel], {w.n, 2}, 1, true);
+  S[f_rot] = Appendable::create<double>(f, kSetPaths[f_rot], {w.n}, 1, true);
+  S[f_state] = Appendable::create<uint8_t>(f, kSetPaths[f_state], {w.m}, 1, true);
+  S[f_bond_force] = Appendable::create<double>(f, kSetPaths[f_bond_force], {w.m}, 1, true);
+  S[f_contact_offset] = Appendable::create<int64_t>(f, kSetPaths[f_contact_offset], {}, 64, false);
+  S[f_ci] = Appendable::create<int32_t>(f, kSetPaths[f_ci], {}, 65536, true);
+  S[f_cj] = Appendable::create<int32_t>(f, kSetPaths[f_cj], {}, 65536, true);
+  S[f_cf] = Appendable::create<double>(f, kSetPaths[f_cf], {}, 65536, true);
+  S[s_ct] = Appendable::create<int64_t>(f, kSetPaths[s_ct], {}, 1024, false);
+  S[s_cs] = Appendable::create<int64_t>(f, kSetPaths[s_cs], {}, 1024, false);
+  S[s_div_t] = Appendable::create<int64_t>(f, kSetPaths[s_div_t], {w.divisions}, 1024, false);
+  S[s_div_s] = Appendable::create<int64_t>(f, kSetPaths[s_div_s], {w.divisions}, 1024, false);
+  S[k_time] = Appendable::create<double>(f, kSetPaths[k_time], {}, 4096, false);
+  S[k_bond] = Appendable::create<int32_t>(f, kSetPaths[k_bond], {}, 4096, false);
+  S[k_cause] = Appendable::create<uint8_t>(f, kSetPaths[k_cause], {}, 4096, false);
+  S[k_x] = Appendable::create<double>(f, kSetPaths[k_x], {}, 4096, false);
+  S[k_z] = Appendable::create<double>(f, kSetPaths[k_z], {}, 4096, false);
+  for (std::size_t k = 0; k < kSeriesCount; ++k)
+    S[s_first + k] = Appendable::create<double>(f, std::string("/series/") + kSeriesNames[k], {}, 1024, false);
+  w.series_rows.resize(kSeriesCount);
   const int64_t zero = 0;
-  w.f_contact_offset.append(&zero, 1);
+  S[f_contact_offset].append(&zero, 1);
+  f.flush();
+}
 
-  w.series_names = {"time", "ground_acceleration", "ground_displacement", "base_shear", "top_displacement",
-                    "kinetic_energy", "strain_energy", "platen_force", "platen_displacement", "lateral_strain"};
-  for (const auto& name : w.series_names)
-    w.series_sets.push_back(Appendable::create<double>(f, "/series/" + name, {}, 1024, false));
-  w.series_rows.resize(w.series_names.size());
-  w.s_ct = Appendable::create<int64_t>(f, "/series/cracks_tension", {}, 1024, false);
-  w.s_cs = Appendable::create<int64_t>(f, "/series/cracks_shear", {}, 1024, false);
-  w.s_div_t = Appendable::create<int64_t>(f, "/series/division_cracks_tension", {w.divisions}, 1024, false);
-  w.s_div_s = Appendable::create<int64_t>(f, "/series/division_cracks_shear", {w.divisions}, 1024, false);
-
-  w.k_time = Appendable::create<double>(f, "/cracks/time", {}, 4096, false);
-  w.k_bond = Appendable::create<int32_t>(f, "/cracks/bond", {}, 4096, false);
-  w.k_cause = Appendable::create<uint8_t>(f, "/cracks/cause", {}, 4096, false);
-  w.k_x = Appendable::create<double>(f, "/cracks/x", {}, 4096, false);
-  w.k_z = Appendable::create<double>(f, "/cracks/z", {}, 4096, false);
+RunWriter::RunWriter(const std::string& path, Simulation& sim, const std::string& checkpoint_file, LoopState* loop)
+    : impl_(std::make_unique<Impl>(path)) {
+  Impl& w = *impl_;
+  copy_file(checkpoint_file, w.partial_path, false);
+  w.file.open(w.partial_path, h5::File::Mode::write);
+  h5::File& f = w.file;
+  const CheckpointInfo info = restore_checkpoint(f, sim);
+  *loop = info.loop;
+  w.n = sim.discs().size();
+  w.m = sim.bonds().size();
+  w.divisions = sim.model().assembly.division_names.size();
+  w.series_rows.resize(kSeriesCount);
+  w.open_sets();
+  const auto paths = w.set_paths();
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    std::size_t at = 0;
+    while (at < info.row_names.size() && info.row_names[at] != paths[k]) ++at;
+    if (at == info.row_names.size()) throw std::runtime_error("damaged checkpoint: no row count for " + paths[k]);
+    w.sets[k].truncate(static_cast<hsize_t>(info.rows[at]));
+  }
+  // The datasets must agree with each other and with the restored crack log.
+  const auto offsets = f.read<int64_t>(kSetPaths[f_contact_offset]);
+  const hsize_t frames = w.sets[f_time].rows();
+  bool ok = offsets.size() == frames + 1 && !offsets.empty() && w.sets[f_ci].rows() == static_cast<hsize_t>(offsets.back()) &&
+            w.sets[k_time].rows() == sim.cracks().size() && f.dims("/particles/radius") == std::vector<hsize_t>{w.n} &&
+            f.dims("/bonds/i") == std::vector<hsize_t>{w.m};
+  for (std::size_t k : {f_pos, f_vel, f_rot, f_state, f_bond_force}) ok = ok && w.sets[k].rows() == frames;
+  for (std::size_t k = s_first; k < w.sets.size(); ++k) ok = ok && w.sets[k].rows() == w.sets[s_ct].rows();
+  for (std::size_t k : {s_cs, s_div_t, s_div_s}) ok = ok && w.sets[k].rows() == w.sets[s_ct].rows();
+  if (!ok) throw std::runtime_error("damaged checkpoint: the datasets do not match its row counts");
+  w.contacts_written = offsets.back();
+  w.cracks_written = sim.cracks().size();
+  if (frames > 0) {
+    const auto times = f.read<double>(kSetPaths[f_time]);
+    if (times.back() == sim.time()) w.last_frame_step = sim.steps();
+  }
+  f.remove("/checkpoint");
+  f.attr("/meta", "status", std::string("running"));
+  f.attr("/meta", "resumes", f.attr_int("/meta", "resumes").value_or(0) + 1);
+  f.attr("/meta", "threads", static_cast<int64_t>(sim.model().settings.threads));
   f.flush();
 }
 
 RunWriter::~RunWriter() = default;
 
 const std::string& RunWriter::path() const { return impl_->final_path; }
+int64_t RunWriter::last_frame_step() const { return impl_->last_frame_step; }
 
 void RunWriter::write_frame(const Simulation& sim) {
   Impl& w = *impl_;
@@ -134,17 +307,17 @@ void RunWriter::write_frame(const Simulation& sim) {
   const Bonds& b = sim.bonds();
   const Contacts& c = sim.contacts();
   const double t = sim.time();
-  w.f_time.append(&t, 1);
+  w.set(f_time).append(&t, 1);
   w.scratch_d.resize(2 * w.n);
   for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.x[k]; w.scratch_d[2 * k + 1] = d.z[k]; }
-  w.f_pos.append(w.scratch_d.data(), 1);
+  w.set(f_pos).append(w.scratch_d.data(), 1);
   for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.vx[k]; w.scratch_d[2 * k + 1] = d.vz[k]; }
-  w.f_vel.append(w.scratch_d.data(), 1);
-  w.f_rot.append(d.phi.data(), 1);
-  w.f_state.append(b.state.data(), 1);
+  w.set(f_vel).append(w.scratch_d.data(), 1);
+  w.set(f_rot).append(d.phi.data(), 1);
+  w.set(f_state).append(b.state.data(), 1);
   w.scratch_d.resize(std::max(w.m, 2 * w.n));
   for (std::size_t q = 0; q < w.m; ++q) w.scratch_d[q] = -sim.bond_normal_force(q);  // compression positive
-  w.f_bond_force.append(w.scratch_d.data(), 1);
+  w.set(f_bond_force).append(w.scratch_d.data(), 1);
   w.scratch_i.clear(); w.scratch_j.clear();
   std::vector<double>& cf = w.scratch_d;
   cf.clear();
@@ -154,21 +327,22 @@ void RunWriter::write_frame(const Simulation& sim) {
     w.scratch_j.push_back(c.j[q]);
     cf.push_back(sim.contact_normal_force(q));
   }
-  w.f_ci.append(w.scratch_i.data(), w.scratch_i.size());
-  w.f_cj.append(w.scratch_j.data(), w.scratch_j.size());
-  w.f_cf.append(cf.data(), cf.size());
+  w.set(f_ci).append(w.scratch_i.data(), w.scratch_i.size());
+  w.set(f_cj).append(w.scratch_j.data(), w.scratch_j.size());
+  w.set(f_cf).append(cf.data(), cf.size());
   w.contacts_written += static_cast<int64_t>(w.scratch_i.size());
-  w.f_contact_offset.append(&w.contacts_written, 1);
-  write_cracks(sim);
+  w.set(f_contact_offset).append(&w.contacts_written, 1);
+  w.last_frame_step = sim.steps();
+  w.write_cracks(sim);
   w.flush_series();
 }
 
-void RunWriter::write_series(const Simulation& sim) {
+void RunWriter::write_series(const Simulation& sim, const Observables& o) {
   Impl& w = *impl_;
-  const Observables o = sim.observe();
   const double row[] = {o.time, o.ground_acceleration, o.ground_displacement, o.base_shear, o.top_displacement,
                         o.kinetic_energy, o.strain_energy, o.platen_force, o.platen_displacement, o.lateral_strain};
-  for (std::size_t k = 0; k < w.series_rows.size(); ++k) w.series_rows[k].push_back(row[k]);
+  static_assert(std::size(row) == kSeriesCount);
+  for (std::size_t k = 0; k < kSeriesCount; ++k) w.series_rows[k].push_back(row[k]);
   w.rows_ct.push_back(o.cracks_tension);
   w.rows_cs.push_back(o.cracks_shear);
   for (const auto& dc : sim.division_cracks()) {
@@ -180,46 +354,76 @@ void RunWriter::write_series(const Simulation& sim) {
 
 void RunWriter::Impl::flush_series() {
   if (rows_ct.empty()) return;
-  for (std::size_t k = 0; k < series_rows.size(); ++k) {
-    series_sets[k].append(series_rows[k].data(), series_rows[k].size());
+  for (std::size_t k = 0; k < kSeriesCount; ++k) {
+    set(s_first + k).append(series_rows[k].data(), series_rows[k].size());
     series_rows[k].clear();
   }
-  s_ct.append(rows_ct.data(), rows_ct.size());
-  s_cs.append(rows_cs.data(), rows_cs.size());
+  set(s_ct).append(rows_ct.data(), rows_ct.size());
+  set(s_cs).append(rows_cs.data(), rows_cs.size());
   if (divisions > 0) {
-    s_div_t.append(rows_div_t.data(), rows_ct.size());
-    s_div_s.append(rows_div_s.data(), rows_ct.size());
+    set(s_div_t).append(rows_div_t.data(), rows_ct.size());
+    set(s_div_s).append(rows_div_s.data(), rows_ct.size());
   }
   rows_ct.clear(); rows_cs.clear(); rows_div_t.clear(); rows_div_s.clear();
 }
 
-void RunWriter::write_cracks(const Simulation& sim) {
-  Impl& w = *impl_;
+void RunWriter::write_cracks(const Simulation& sim) { impl_->write_cracks(sim); }
+
+void RunWriter::Impl::write_cracks(const Simulation& sim) {
   const auto& cracks = sim.cracks();
-  if (w.cracks_written >= cracks.size()) return;
+  if (cracks_written >= cracks.size()) return;
   std::vector<double> t, x, z;
   std::vector<int32_t> bond;
   std::vector<uint8_t> cause;
-  for (std::size_t k = w.cracks_written; k < cracks.size(); ++k) {
+  for (std::size_t k = cracks_written; k < cracks.size(); ++k) {
     t.push_back(cracks[k].time); bond.push_back(cracks[k].bond); cause.push_back(cracks[k].cause);
     x.push_back(cracks[k].x); z.push_back(cracks[k].z);
   }
-  w.k_time.append(t.data(), t.size());
-  w.k_bond.append(bond.data(), bond.size());
-  w.k_cause.append(cause.data(), cause.size());
-  w.k_x.append(x.data(), x.size());
-  w.k_z.append(z.data(), z.size());
-  w.cracks_written = cracks.size();
+  set(k_time).append(t.data(), t.size());
+  set(k_bond).append(bond.data(), bond.size());
+  set(k_cause).append(cause.data(), cause.size());
+  set(k_x).append(x.data(), x.size());
+  set(k_z).append(z.data(), z.size());
+  cracks_written = cracks.size();
 }
 
-void RunWriter::flush() {
-  impl_->flush_series();
-  impl_->file.flush();
+void RunWriter::checkpoint(const Simulation& sim, const LoopState& loop) {
+  Impl& w = *impl_;
+  w.write_cracks(sim);
+  w.flush_series();
+  const std::vector<int64_t> rows = w.set_rows();
+  w.file.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
+  w.close_sets();
+  w.file.close();  // now NAME.partial is whole and consistent on disk
+  const std::string tmp = w.checkpoint_path + ".tmp";
+  try {
+    copy_file(w.partial_path, tmp, false);
+    {
+      h5::File c(tmp, h5::File::Mode::write);
+      save_checkpoint(c, sim, loop, w.set_paths(), rows);
+      c.attr("/meta", "status", std::string("checkpoint"));
+      c.close();
+    }
+    sync_file(tmp);
+    durable_rename(tmp, w.checkpoint_path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  w.file.open(w.partial_path, h5::File::Mode::write);
+  w.open_sets();
+}
+
+void RunWriter::checkpoint_in_place(const Simulation& sim, const LoopState& loop) {
+  Impl& w = *impl_;
+  w.write_cracks(sim);
+  w.flush_series();
+  save_checkpoint(w.file, sim, loop, w.set_paths(), w.set_rows());
 }
 
 void RunWriter::finish(const Simulation& sim, const std::string& status, bool complete, double step_loop_seconds) {
   Impl& w = *impl_;
-  write_cracks(sim);
+  w.write_cracks(sim);
   w.flush_series();
   h5::File& f = w.file;
   f.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
@@ -229,20 +433,35 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   f.attr("/meta", "mean_interactions", sim.mean_interactions());
   f.attr("/meta", "neighbour_rebuilds", static_cast<int64_t>(sim.neighbour_rebuilds()));
   // Close every dataset before the file, then make the name final.
-  w.f_time = {}; w.f_pos = {}; w.f_vel = {}; w.f_rot = {}; w.f_state = {}; w.f_bond_force = {};
-  w.f_contact_offset = {}; w.f_ci = {}; w.f_cj = {}; w.f_cf = {};
-  w.series_sets.clear();
-  w.s_ct = {}; w.s_cs = {}; w.s_div_t = {}; w.s_div_s = {};
-  w.k_time = {}; w.k_bond = {}; w.k_cause = {}; w.k_x = {}; w.k_z = {};
+  w.close_sets();
+  w.sets.clear();
   f.close();
-  std::filesystem::rename(w.partial_path, w.final_path);
+  sync_file(w.partial_path);
+  durable_rename(w.partial_path, w.final_path);
+  std::remove(w.checkpoint_path.c_str());
   std::filesystem::path xdmf = w.final_path;
   xdmf.replace_extension(".xdmf");
-  write_xdmf(w.final_path, xdmf.string());
+  try {
+    write_xdmf(w.final_path, xdmf.string());
+  } catch (const std::exception& e) {  // run.h5 is whole; only the ParaView companion is missing
+    w.warnings.push_back(e.what());
+  }
+}
+
+const std::vector<std::string>& RunWriter::warnings() const { return impl_->warnings; }
+
+void RunWriter::abandon() noexcept {
+  Impl& w = *impl_;
+  for (auto& s : w.sets) {
+    try { s.close(); } catch (...) {}
+  }
+  w.sets.clear();
+  try { w.file.close(); } catch (...) {}
+  std::remove((w.checkpoint_path + ".tmp").c_str());
 }
 
 void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  h5::init();
   const hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("cannot open " + h5_path + " to describe it in XDMF");
   auto dims_of = [&](const char* path) {
@@ -273,11 +492,12 @@ void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
   std::ostringstream x;
   auto slab = [&](std::size_t frame, const char* dataset, hsize_t count, hsize_t comps, const char* number, int precision) {
     std::ostringstream s;
-    const std::string result = comps > 1 ? std::to_string(count) + " " + std::to_string(comps) : std::to_string(count);
-    s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << result << "\">"
+    std::ostringstream tail;  // " comps" for vectors
+    if (comps > 1) tail << ' ' << comps;
+    s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << count << tail.str() << "\">"
       << "<DataItem Dimensions=\"3 " << (comps > 1 ? 3 : 2) << "\" Format=\"XML\">" << frame << " 0" << (comps > 1 ? " 0" : "")
-      << " 1 1" << (comps > 1 ? " 1" : "") << " 1 " << count << (comps > 1 ? " " + std::to_string(comps) : "") << "</DataItem>"
-      << "<DataItem Dimensions=\"" << frames << " " << count << (comps > 1 ? " " + std::to_string(comps) : "")
+      << " 1 1" << (comps > 1 ? " 1" : "") << " 1 " << count << tail.str() << "</DataItem>"
+      << "<DataItem Dimensions=\"" << frames << " " << count << tail.str()
       << "\" NumberType=\"" << number << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << ":" << dataset
       << "</DataItem></DataItem>";
     return s.str();

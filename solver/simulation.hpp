@@ -74,6 +74,8 @@ class Simulation {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  // solver/checkpoint.cpp saves and restores the whole state (resume is bit-identical).
+  friend struct CheckpointAccess;
 };
 
 // Δt from eq. 11 (halved, as the rotational mode is faster than the P-wave) and the

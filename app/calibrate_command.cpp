@@ -1,0 +1,129 @@
+// `mdem calibrate`: mix.yaml → material.yaml + virtual test curves (see calibrate_command.hpp).
+#include "app/calibrate_command.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/material_file.hpp"
+#include "app/mix_file.hpp"
+#include "calibrate/calibrate.hpp"
+#include "calibrate/curves.hpp"
+#include "mdem/input_error.hpp"
+
+namespace mdem::app {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// "materials/c30.material.yaml" → "materials/c30".
+std::string stem_of(const std::string& output) {
+  for (const char* tail : {".material.yaml", ".material.yml", ".yaml", ".yml"})
+    if (ends_with(output, tail)) return output.substr(0, output.size() - std::string(tail).size());
+  return output;
+}
+
+std::string line(const char* f, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+void summary(std::ostream& o, const calibrate::Calibration& c, int threads, const std::vector<std::string>& files) {
+  const calibrate::Mix& mix = c.mix;
+  const calibrate::Measured& m = c.measured;
+  o << (mix.name.empty() ? std::string("mix") : mix.name) << ": " << (c.reached ? "targets met" : "targets NOT met")
+    << line(" in %.1f s (%.0f strength evaluations, ", c.wall_time, c.evaluations) << c.simulations
+    << " virtual tests, " << threads << (threads == 1 ? " thread)\n" : " threads)\n");
+  o << "                        target        measured (mean ± sd over " << c.tests.size() << " seeds)\n";
+  auto rel = [](double v, double t) { return t > 0.0 ? line("   (%+.1f%%)", 100.0 * (v / t - 1.0)) : std::string(); };
+  o << line("  Young's modulus       %7.2f GPa   %7.2f ± %.2f GPa", mix.youngs_modulus / 1e9, m.youngs_modulus.mean / 1e9,
+            m.youngs_modulus.std / 1e9)
+    << rel(m.youngs_modulus.mean, mix.youngs_modulus) << "\n";
+  o << line("  Poisson's ratio       %7.3f       %7.3f ± %.3f\n", mix.poisson_ratio, m.poisson_ratio.mean, m.poisson_ratio.std);
+  if (!c.tension_only)
+    o << line("  compressive strength  %7.2f MPa   %7.2f ± %.2f MPa", mix.compressive_strength / 1e6,
+              m.compressive_strength.mean / 1e6, m.compressive_strength.std / 1e6)
+      << rel(m.compressive_strength.mean, mix.compressive_strength) << "\n";
+  o << line(c.tension_only ? "  yield strength        %7.2f MPa   %7.2f ± %.2f MPa" : "  tensile strength      %7.2f MPa   %7.2f ± %.2f MPa",
+            mix.tensile_strength / 1e6, m.tensile_strength.mean / 1e6, m.tensile_strength.std / 1e6)
+    << rel(m.tensile_strength.mean, mix.tensile_strength) << (mix.tensile_from_eurocode ? "   (target: Eurocode 2 f_ctm)" : "")
+    << "\n";
+  if (mix.strain_at_peak > 0.0)
+    o << line("  strain at peak        %7.3f ‰     %7.3f ± %.3f ‰ (reported, not fitted)\n", mix.strain_at_peak * 1e3,
+              m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
+  else
+    o << line("  strain at peak              -       %7.3f ± %.3f ‰\n", m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
+  for (const calibrate::RatioRange& r : c.ratio_ranges)
+    o << line("  f'c/f_t at alpha %.2f: %.1f", r.alpha, r.low) << line(" (C/(kn(beta-1)d) = %.3g) to %.1f", r.kappa_low, r.high)
+      << line(" (%.3g)\n", r.kappa_high);
+  if (!c.tension_only)
+    o << line("  f'c/f_t target %.1f, measured %.1f\n", mix.compressive_strength / mix.tensile_strength,
+              m.tensile_strength.mean > 0 ? m.compressive_strength.mean / m.tensile_strength.mean : 0.0);
+  const solver::Material& x = c.material;
+  o << line("  micro: alpha %.3g, beta - 1 = %.4g, cohesion %.4g N", x.alpha, x.beta - 1.0, x.cohesion)
+    << line(", kn_pore %.4g N/m, ks_pore %.4g N/m", x.kn_pore, x.ks_pore)
+    << line(", kn_contact %.4g N/m, ks_contact %.4g N/m\n", x.kn_contact, x.ks_contact);
+  o << "  fit: " << c.algorithm << line(", %.0f NLopt evaluations", c.fit_evaluations)
+    << line("; half the loading rate changes the mean peak by %.2f%% (compression), %.2f%% (tension)\n",
+            100.0 * c.rate_change_compression, 100.0 * c.rate_change_tension);
+  if (!c.note.empty()) o << "  NOTE: " << c.note << "\n";
+  o << "  wrote";
+  for (const std::string& f : files) o << " " << f;
+  o << "\n";
+}
+
+}  // namespace
+
+int calibrate_command(const CalibrateArgs& args) {
+  calibrate::Mix mix = load_mix_file(args.mix);
+  if (args.seeds > 0) {
+    mix.seeds.clear();
+    for (int k = 1; k <= args.seeds; ++k) mix.seeds.push_back(static_cast<uint64_t>(k));
+  }
+  if (mix.name.empty()) mix.name = std::filesystem::path(stem_of(args.mix)).filename().string();
+  calibrate::CalibrationOptions options;
+  options.threads = std::max(1, args.threads);
+  if (isatty(fileno(stderr)))
+    options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  const std::string stem = stem_of(args.output);
+  const std::string folder = std::filesystem::path(args.output).parent_path().string();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError("-o " + args.output + ": the folder " + folder + " does not exist");
+
+  calibrate::Calibration c;
+  try {
+    c = calibrate::calibrate(mix, options);
+  } catch (const InputError& e) {
+    throw InputError(args.mix + ": " + e.what());  // e.g. gravel larger than the specimen
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.mix + ": " + e.what());
+  }
+
+  const std::string csv = stem + ".curves.csv", h5 = stem + ".curves.h5";
+  try {
+    calibrate::write_curves_csv(csv, c);
+    calibrate::write_curves_h5(h5, c);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  CalibrationRecord run;
+  run.threads = options.threads;
+  run.strength_tolerance = options.strength_tolerance;
+  run.modulus_tolerance = options.modulus_tolerance;
+  const MaterialFile file = material_file_from(
+      c, run,
+      {std::filesystem::path(csv).filename().string(), std::filesystem::path(h5).filename().string()});
+  write_material_file(args.output, file);
+  summary(std::cout, c, options.threads, {args.output, csv, h5});
+  return !c.reached && args.strict ? 1 : 0;
+}
+
+}  // namespace mdem::app

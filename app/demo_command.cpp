@@ -1,0 +1,45 @@
+// `mdem demo` (see demo_command.hpp).
+#include "app/demo_command.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/run_command.hpp"
+#include "reports/report.hpp"
+
+namespace mdem::app {
+
+std::string bundled_dir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const fs::path& p : {exe.parent_path() / "../share/mdem", exe.parent_path() / ".."})
+      if (fs::exists(p / "scenarios/rc-pier-elcentro.yaml")) return fs::canonical(p).string();
+  return MDEM_SOURCE_DIR;
+}
+
+int demo_command(const DemoArgs& args) {
+  namespace fs = std::filesystem;
+  fs::create_directories(args.output);
+  const fs::path root = bundled_dir();
+  RunArgs run;
+  run.scenario = (root / "scenarios/rc-pier-elcentro.yaml").string();
+  run.output = (fs::path(args.output) / "run.h5").string();
+  run.threads = args.threads > 0 ? args.threads : omp_get_num_procs();
+  run.duration = args.duration;
+  std::cout << "mdem demo: " << run.scenario << " (material " << (root / "materials/c30.material.yaml").string()
+            << ", calibrated by `mdem calibrate materials/c30.mix.yaml`)\n";
+  const int status = run_command(run);
+  if (status != 0) return status;
+  reports::ReportOptions opt;
+  const fs::path report = fs::path(args.output) / "report";
+  reports::generate_report({run.output}, report.string(), opt);
+  std::cout << "report: " << (report / "report.html").string() << "\n"
+            << "ParaView: open " << (fs::path(args.output) / "run.xdmf").string() << "\n";
+  return 0;
+}
+
+}  // namespace mdem::app

@@ -1,0 +1,19 @@
+// `mdem demo`: the whole pipeline on bundled defaults — material, RC pier under El Centro, report.
+#pragma once
+#include <string>
+
+namespace mdem::app {
+
+struct DemoArgs {
+  std::string output = "demo-output";
+  int threads = 0;        // 0: all cores
+  double duration = 0.0;  // 0: the scenario's
+};
+
+int demo_command(const DemoArgs& args);
+
+// Folder of the bundled inputs (scenarios/, materials/, records/): beside the executable's
+// install prefix, else the source tree it was built from.
+std::string bundled_dir();
+
+}  // namespace mdem::app

@@ -1,0 +1,182 @@
+// mix.yaml reader (see mix_file.hpp and docs/input-format.md, "mix.yaml").
+#include "app/mix_file.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "app/yaml_reader.hpp"
+
+namespace mdem::app {
+namespace {
+
+using D = Dimension;
+
+std::string mpa(double pa) {
+  std::ostringstream o;
+  o << pa / 1e6 << " MPa";
+  return o.str();
+}
+
+void read_gravel(const Node& g, calibrate::SpecimenGeometry& s) {
+  if (!g.is_map()) g.fail("expected a map, e.g. {min_diameter: 5 mm, max_diameter: 10 mm}");
+  g.allow_only({"min_diameter", "max_diameter", "grading", "diameter", "packing"});
+  const std::string packing = g.has("packing") ? g["packing"].choice({"random", "triangular"}) : "random";
+  if (packing == "triangular") {
+    if (g.has("min_diameter") || g.has("max_diameter") || g.has("grading"))
+      g.fail("a triangular packing has one `diameter`, not sizes or a grading");
+    s.triangular = true;
+    s.diameter = g["diameter"].quantity_positive(D::length);
+    s.sizes = structures::SizeDistribution::uniform(s.diameter, s.diameter);
+    return;
+  }
+  if (g.has("diameter")) {
+    const double d = g["diameter"].quantity_positive(D::length);
+    if (g.has("min_diameter") || g.has("max_diameter") || g.has("grading"))
+      g.fail("give either `diameter` or `min_diameter`/`max_diameter` or `grading`");
+    s.sizes = structures::SizeDistribution::uniform(d, d);
+    return;
+  }
+  if (auto gr = g.optional("grading")) {
+    if (g.has("min_diameter") || g.has("max_diameter"))
+      g.fail("give either `grading` or `min_diameter`/`max_diameter`, not both");
+    if (!gr->is_sequence()) gr->fail("expected a list of {diameter: ..., passing: ...} points, finest first");
+    const std::vector<Node> points = gr->items();
+    if (points.size() < 2) gr->fail("expected at least two sieve points");
+    structures::SizeDistribution d;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Node& p = points[k];
+      if (!p.is_map()) p.fail("expected {diameter: ..., passing: ...}");
+      p.allow_only({"diameter", "passing"});
+      const double dia = p["diameter"].quantity_positive(D::length);
+      const double pass = p["passing"].quantity(D::dimensionless);
+      if (!(pass >= 0.0 && pass <= 1.0)) p["passing"].fail("expected a fraction from 0 to 1 (or 0% to 100%)");
+      if (k > 0 && !(dia > d.grading_diameter.back())) p["diameter"].fail("expected diameters in increasing order");
+      if (k > 0 && pass < d.grading_passing.back()) p["passing"].fail("expected a non-decreasing passing fraction");
+      if (k == 0 && pass != 0.0) p["passing"].fail("the first (finest) point must pass 0");
+      if (k + 1 == points.size() && pass != 1.0) p["passing"].fail("the last (coarsest) point must pass 100%");
+      d.grading_diameter.push_back(dia);
+      d.grading_passing.push_back(pass);
+    }
+    d.min_diameter = d.grading_diameter.front();
+    d.max_diameter = d.grading_diameter.back();
+    s.sizes = d;
+    return;
+  }
+  const double dmin = g["min_diameter"].quantity_positive(D::length);
+  const Node maxn = g["max_diameter"];
+  const double dmax = maxn.quantity_positive(D::length);
+  if (dmax < dmin) maxn.fail("expected at least min_diameter (" + std::to_string(dmin * 1e3) + " mm)");
+  s.sizes = structures::SizeDistribution::uniform(dmin, dmax);
+}
+
+void read_model(const Node& m, calibrate::Mix& mix) {
+  if (!m.is_map()) m.fail("expected a map of model choices");
+  m.allow_only({"bonding_range", "pore_share", "pore_friction", "contact_friction", "dashpot_ratio", "shear_ratio"});
+  if (auto v = m.optional("bonding_range")) mix.alpha = v->range(1.0, 3.0, true, false);
+  if (auto v = m.optional("pore_share")) mix.pore_share = v->range(0.0, 1.0, true, false);
+  if (auto v = m.optional("pore_friction")) mix.pore_friction = v->non_negative();
+  if (auto v = m.optional("contact_friction")) mix.contact_friction = v->non_negative();
+  if (auto v = m.optional("dashpot_ratio")) mix.dashpot_ratio = v->range(0.0, 0.7, false, false);
+  if (auto v = m.optional("shear_ratio")) mix.shear_ratio = v->range(0.0, 10.0, true, false);
+}
+
+calibrate::Mix read_mix(const Node& root) {
+  if (!root.is_map()) root.fail("expected a map of mix properties (docs/input-format.md, \"mix.yaml\")");
+  root.allow_only({"mix", "youngs_modulus", "poisson_ratio", "density", "compressive_strength", "tensile_strength",
+                   "yield_strength", "strain_at_peak", "gravel", "specimen", "seeds", "plane", "model", "priority"});
+  calibrate::Mix mix;
+  mix.name = root.has("mix") ? root["mix"].text() : "";
+  mix.youngs_modulus = root["youngs_modulus"].quantity_positive(D::pressure);
+  mix.density = root["density"].quantity_positive(D::density);
+  if (auto v = root.optional("plane"))
+    mix.plane = v->choice({"plane_stress", "plane_strain"}) == "plane_strain" ? calibrate::PlaneMode::plane_strain
+                                                                              : calibrate::PlaneMode::plane_stress;
+  {
+    const Node nu = root["poisson_ratio"];
+    mix.poisson_ratio = nu.range(-1.0, 0.5, true, true);
+    // A network of normal and shear springs has ν ≤ 1/3 as a sheet (ks ≥ 0); in plane strain
+    // the sheet's ν is ν/(1 − ν), so ν ≤ 1/4.
+    if (mix.plane == calibrate::PlaneMode::plane_stress && mix.poisson_ratio > 1.0 / 3.0 + 1e-12)
+      nu.fail("expected at most 1/3, what a disc model reaches in plane stress (1/4 in plane strain), got \"" + nu.text() + "\"");
+    if (mix.plane == calibrate::PlaneMode::plane_strain && mix.poisson_ratio > 0.25 + 1e-12)
+      nu.fail("expected at most 1/4, what a disc model reaches in plane strain (1/3 in plane stress), got \"" + nu.text() + "\"");
+  }
+  if (auto y = root.optional("yield_strength")) {
+    if (root.has("compressive_strength") || root.has("tensile_strength"))
+      y->fail("give either `yield_strength` (steel: tension only) or the concrete strengths, not both");
+    mix.tensile_strength = y->quantity_positive(D::pressure);
+    mix.compressive_strength = 0.0;
+  } else {
+    const Node fc = root["compressive_strength"];
+    mix.compressive_strength = fc.quantity_positive(D::pressure);
+    if (auto ft = root.optional("tensile_strength")) {
+      mix.tensile_strength = ft->quantity_positive(D::pressure);
+      if (!(mix.tensile_strength < mix.compressive_strength))
+        ft->fail("expected less than compressive_strength (" + mpa(mix.compressive_strength) + "), got \"" + ft->text() + "\"");
+    } else {
+      // Eurocode 2 table 3.1: f_ctm = 0.30·f_ck^(2/3), f_ck = f_cm − 8 MPa, classes up to C50/60.
+      const double fck = mix.compressive_strength / 1e6 - 8.0;
+      if (!(fck >= 12.0 && fck <= 50.0))
+        root.fail("tensile_strength is missing and compressive_strength " + mpa(mix.compressive_strength) +
+                  " is outside the Eurocode 2 classes C12 to C50/60 (f_cm 20 to 58 MPa) its default f_ctm needs; give tensile_strength");
+      mix.tensile_strength = calibrate::eurocode_tensile_strength(mix.compressive_strength);
+      mix.tensile_from_eurocode = true;
+    }
+  }
+  if (auto v = root.optional("strain_at_peak")) {
+    mix.strain_at_peak = v->quantity(D::dimensionless);
+    if (!(mix.strain_at_peak > 0.0 && mix.strain_at_peak < 0.1)) v->fail("expected a strain between 0 and 10%, e.g. `2.2 ‰`");
+  }
+  if (auto g = root.optional("gravel")) read_gravel(*g, mix.specimen);
+  if (auto s = root.optional("specimen")) {
+    if (!s->is_map()) s->fail("expected a map, e.g. {width: 100 mm, height: 200 mm}");
+    s->allow_only({"width", "height", "thickness"});
+    if (auto v = s->optional("width")) mix.specimen.width = v->quantity_positive(D::length);
+    if (auto v = s->optional("height")) mix.specimen.height = v->quantity_positive(D::length);
+    if (auto v = s->optional("thickness")) mix.specimen.thickness = v->quantity_positive(D::length);
+  }
+  {
+    const double d = mix.specimen.triangular ? mix.specimen.diameter : mix.specimen.sizes.largest();
+    // Grips of one largest diameter at each end and a gauge over the middle half need room.
+    if (mix.specimen.width < 5.0 * d || mix.specimen.height < 8.0 * d) {
+      const Node where = root.has("specimen") ? root["specimen"] : (root.has("gravel") ? root["gravel"] : root);
+      std::ostringstream o;
+      o << "the specimen (" << mix.specimen.width * 1e3 << " mm x " << mix.specimen.height * 1e3
+        << " mm) must be at least 5 gravel diameters wide and 8 high (largest diameter " << d * 1e3 << " mm)";
+      where.fail(o.str());
+    }
+  }
+  if (auto s = root.optional("seeds")) {
+    mix.seeds.clear();
+    if (s->is_sequence()) {
+      for (const Node& k : s->items()) {
+        const int64_t v = k.integer();
+        if (v < 0) k.fail("expected a seed ≥ 0, got " + k.text());
+        mix.seeds.push_back(static_cast<uint64_t>(v));
+      }
+      if (mix.seeds.empty()) s->fail("expected at least one seed");
+    } else {
+      const int64_t n = s->integer();
+      if (n < 1 || n > 100) s->fail("expected a count from 1 to 100 or a list of seeds, got " + s->text());
+      for (int64_t k = 1; k <= n; ++k) mix.seeds.push_back(static_cast<uint64_t>(k));
+    }
+  }
+  if (auto m = root.optional("model")) read_model(*m, mix);
+  if (auto p = root.optional("priority")) {
+    const std::string w = p->choice({"both", "compressive", "tensile"});
+    mix.priority = w == "compressive" ? calibrate::Priority::compressive
+                   : w == "tensile"   ? calibrate::Priority::tensile
+                                      : calibrate::Priority::both;
+  }
+  return mix;
+}
+
+}  // namespace
+
+calibrate::Mix load_mix_file(const std::string& path) { return read_mix(Node::load_file(path)); }
+
+calibrate::Mix parse_mix(const std::string& text, const std::string& name) {
+  return read_mix(Node::load_string(text, name));
+}
+
+}  // namespace mdem::app

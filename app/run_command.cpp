@@ -1,0 +1,157 @@
+// `mdem run` (see run_command.hpp).
+#include "app/run_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "app/progress.hpp"
+#include "app/scenario.hpp"
+#include "mdem/input_error.hpp"
+#include "solver/run.hpp"
+
+namespace mdem::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+// First SIGINT/SIGTERM: finish the step, write a checkpoint, close the file. A second one gets
+// the default action (the last periodic checkpoint still resumes). Only async-signal-safe calls.
+extern "C" void on_signal(int sig) {
+  g_stop.store(true);
+  static const char msg[] = "\nmdem: stopping: writing a checkpoint and closing the output (again to quit at once)\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+}
+
+}  // namespace
+
+void parse_checkpoint_every(const std::string& text, int64_t* steps, double* seconds) {
+  *steps = 0;
+  *seconds = 0.0;
+  const auto bad = [&]() {
+    return InputError("--checkpoint-every: expected a number of steps (20000) or a wall time (30s, 10min, 1h), "
+                      "or off; got \"" + text + "\"");
+  };
+  if (text == "off" || text == "never") return;
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw bad();
+  }
+  std::string unit = text.substr(used);
+  while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
+  if (!std::isfinite(value) || value < 0.0) throw bad();
+  if (unit.empty() || unit == "steps" || unit == "step") {
+    if (value != std::floor(value) || value > 1e15) throw bad();
+    *steps = static_cast<int64_t>(value);
+    return;
+  }
+  double scale = 0.0;
+  if (unit == "s" || unit == "sec") scale = 1.0;
+  else if (unit == "min") scale = 60.0;
+  else if (unit == "h") scale = 3600.0;
+  else throw bad();
+  *seconds = value * scale;
+}
+
+int run_command(const RunArgs& args) {
+  int64_t checkpoint_steps = 0;
+  double checkpoint_seconds = 0.0;
+  parse_checkpoint_every(args.checkpoint_every, &checkpoint_steps, &checkpoint_seconds);
+  const bool resume = !args.resume.empty();
+  if (!resume && args.scenario.empty()) throw InputError("mdem run: give a scenario.yaml, or --resume run.h5");
+  if (resume && args.duration > 0.0)
+    throw InputError("--duration: a resumed run keeps the end time it started with");
+
+  Scenario sc;
+  solver::ResumePoint from;
+  std::string scenario_path;
+  const std::string output = resume ? args.resume : args.output;
+  if (resume) {
+    from = solver::find_resume_point(args.resume);
+    for (const auto& note : from.notes) std::cerr << "note: " << note << "\n";
+    // Relative paths in the scenario (materials, records) resolve against its original folder.
+    scenario_path = from.scenario_path;
+    sc = load_scenario_text(from.scenario, scenario_path.empty() ? args.resume : scenario_path);
+    sc.model.settings.duration = from.end_time;
+    sc.model.settings.threads = args.threads > 0 ? args.threads : std::max(1, from.threads);
+  } else {
+    sc = load_scenario(args.scenario);
+    scenario_path = std::filesystem::absolute(args.scenario).lexically_normal().string();
+    if (args.threads > 0) sc.model.settings.threads = args.threads;
+    if (args.duration > 0.0) sc.model.settings.duration = args.duration;
+  }
+  for (const auto& w : sc.warnings) std::cerr << "warning: " << w << "\n";
+
+  solver::Simulation sim(std::move(sc.model));
+  const auto& m = sim.model();
+  solver::RunOptions opt;
+  opt.output = output;
+  opt.frames_every = sc.frames_every;
+  opt.series_every = sc.series_every;
+  opt.checkpoint_steps = checkpoint_steps;
+  opt.checkpoint_seconds = checkpoint_seconds;
+  opt.scenario_path = scenario_path;
+  if (resume) opt.resume_from = from.source;
+  for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
+
+  std::cout << "mdem run: " << m.name << "\n";
+  if (resume)
+    std::cout << "  resuming from " << from.source << " at step " << from.steps << " (t = " << from.time << " s)\n";
+  std::cout << "  " << sim.discs().size() << " discs, " << sim.bonds().size() << " pore-springs, "
+            << m.assembly.division_names.size() << " divisions; load: " << (sc.record.empty() ? "gravity" : sc.record)
+            << "\n"
+            << "  dt = " << sim.dt() << " s (" << sim.time_step().criterion << "), "
+            << static_cast<long long>(std::ceil(m.settings.duration / sim.dt() - 1e-9)) << " steps to "
+            << m.settings.duration << " s on " << m.settings.threads << " thread(s)\n"
+            << std::flush;
+
+  const bool show = progress_wanted(args.quiet);
+  if (show) opt.progress = print_progress;
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  opt.stop = &g_stop;
+  const solver::RunOutcome out = solver::run(sim, opt);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (show) end_progress_line();
+  for (const auto& w : out.warnings) std::cerr << "warning: " << w << "\n";
+
+  const double n = static_cast<double>(sim.discs().size());
+  const double rate = out.step_loop_seconds > 0 ? n * static_cast<double>(out.steps) / out.step_loop_seconds : 0.0;
+  std::cout << "  " << out.status << " after " << out.steps << " steps; " << sim.cracks().size() << " cracks\n"
+            << "  step loop " << out.step_loop_seconds << " s: " << rate / 1e6 << " M particle-steps/s, "
+            << rate * sim.mean_interactions() / n / 1e6 << " M interaction-steps/s\n";
+  if (out.output_failed) {
+    std::cerr << "mdem: " << out.status << "\n  " << out.written << " is incomplete and may be damaged.\n";
+    if (out.resumable)
+      std::cerr << "  Free some space (or fix the disk), then continue from the last checkpoint:\n"
+                << "    mdem run --resume " << output << "\n";
+    else
+      std::cerr << "  No checkpoint was written yet; fix the disk and start the run again.\n";
+    return 5;
+  }
+  std::cout << "  wrote " << output << (out.complete ? "" : " (marked incomplete)") << "\n";
+  if (out.status.rfind("unstable", 0) == 0) {
+    std::cerr << "mdem: " << out.status << "\n";
+    return 4;
+  }
+  if (!out.complete) {
+    std::cout << "  the state at step " << out.steps << " is saved in " << output << "; continue with:\n"
+              << "    mdem run --resume " << output << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace mdem::app

@@ -1,0 +1,27 @@
+// `mdem run scenario.yaml -o run.h5`: load, build, step with progress, write run.h5 + run.xdmf.
+// `mdem run --resume run.h5`: continue an interrupted or killed run from its checkpoint.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace mdem::app {
+
+struct RunArgs {
+  std::string scenario;
+  std::string output = "run.h5";
+  std::string resume;                      // run.h5 to continue (then scenario and output are its own)
+  std::string checkpoint_every = "10min";  // steps ("20000") or wall time ("30s", "10min", "1h"), or "off"
+  int threads = 0;          // 0: as in the scenario (default 1), or as in the resumed run
+  double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
+  bool quiet = false;
+};
+
+// --checkpoint-every: sets one of steps / seconds (the other 0); "off" or 0 sets neither.
+// Anything else is an InputError.
+void parse_checkpoint_every(const std::string& text, int64_t* steps, double* seconds);
+
+// Returns the exit status: 0 finished, 3 interrupted (resumable), 4 unstable, 5 output failed
+// (disk full, I/O error). Bad input, an unwritable output or a damaged file to resume throws InputError.
+int run_command(const RunArgs& args);
+
+}  // namespace mdem::app

@@ -1,0 +1,124 @@
+// Throughput benchmarks (issues 2 and 7). One CSV row per case and thread count:
+//   case, discs, bonds, mean_contacts, threads, steps, ns per particle-step,
+//   ns per interaction-step, M particle-steps/s, M interaction-steps/s, peak RSS per disc.
+// Cases: a bonded triangular lattice under platen compression at any size (`lattice:N`), and
+// the named scenarios of scenarios/bench/ (`wall`: random-packed masonry wall under a sine,
+// ~2·10⁴ discs, cracking; `specimen`: a specimen compressed through failure).
+//   build/bench/mdem_bench_throughput [--cases lattice:10000,lattice:100000,wall,specimen]
+//                                  [--threads 1,2] [--steps 2000]
+// Each case runs in a fresh process when given alone, so the RSS column is that case's own.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/scenario.hpp"
+#include "solver/simulation.hpp"
+#include "structures/templates.hpp"
+
+using namespace mdem;
+
+namespace {
+
+std::vector<std::string> split(const char* s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) * 1024.0;
+}
+
+// Concrete-like micro-parameters (E ≈ 33 GPa, ν ≈ 0.2 via the lattice relations, t = 0.1 m).
+solver::Material concrete() {
+  solver::Material m;
+  m.density = 2400.0;
+  m.kn_pore = 1.2e9;
+  m.ks_pore = 0.4e9;
+  m.kn_contact = 1.2e9;
+  m.ks_contact = 0.4e9;
+  m.alpha = 1.05;
+  m.beta = 1.0004;
+  m.cohesion = 2000.0;
+  m.pore_friction = 0.5;
+  m.contact_friction = 0.5;
+  m.dashpot_ratio = 0.05;
+  return m;
+}
+
+solver::Model lattice_model(long n) {
+  const double d = 0.01;
+  const auto side = static_cast<int64_t>(std::sqrt(static_cast<double>(n) / 2.0));  // a 1 : 2 block
+  solver::Model model;
+  model.assembly = structures::triangular_block(side, 2 * side, d, structures::BlockSupport::platens);
+  model.assembly.thickness = 0.1;
+  model.materials.assign(model.assembly.division_names.size(), concrete());
+  model.loads.gravity = 9.80665;
+  model.loads.supports.assign(model.assembly.support_names.size(), {});
+  for (std::size_t k = 0; k < model.assembly.support_names.size(); ++k)
+    if (model.assembly.support_names[k] == "platen_top")
+      model.loads.supports[k] = {solver::SupportMotion::Kind::constant_velocity, 0.0, -0.5};
+  return model;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> cases{"lattice:10000", "lattice:100000"};
+  std::vector<std::string> threads{"1", "2"};
+  long steps = 2000;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    if (!std::strcmp(argv[a], "--cases")) cases = split(argv[a + 1]);
+    else if (!std::strcmp(argv[a], "--threads")) threads = split(argv[a + 1]);
+    else if (!std::strcmp(argv[a], "--steps")) steps = std::stol(argv[a + 1]);
+    else {
+      std::fprintf(stderr, "usage: %s [--cases lattice:N,wall,specimen] [--threads 1,2] [--steps S]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::printf("case,discs,bonds,mean_contacts,threads,steps,ns_per_particle_step,ns_per_interaction_step,"
+              "M_particle_steps_per_s,M_interaction_steps_per_s,rss_bytes_per_disc\n");
+  for (const auto& name : cases) {
+    for (const auto& th : threads) {
+      solver::Model model;
+      std::string label = name;
+      if (name.rfind("lattice:", 0) == 0) {
+        model = lattice_model(std::stol(name.substr(8)));
+        label = "lattice_compression";
+      } else {
+        const std::string file = std::string(MDEM_SOURCE_DIR) + "/scenarios/bench/" + name + ".yaml";
+        model = app::load_scenario(file).model;
+      }
+      model.settings.threads = std::stoi(th);
+      solver::Simulation sim(std::move(model));
+      for (int k = 0; k < 50; ++k) sim.step();  // warm caches and the Verlet list
+      const double inter0 = sim.mean_interactions() * static_cast<double>(sim.steps() + 1);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k)
+        if (!sim.step()) {
+          std::fprintf(stderr, "%s: %s\n", name.c_str(), sim.instability().c_str());
+          return 1;
+        }
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double inter = sim.mean_interactions() * static_cast<double>(sim.steps() + 1) - inter0;
+      const double discs = static_cast<double>(sim.discs().size());
+      std::size_t touching = 0;
+      for (auto t : sim.contacts().touching) touching += t;
+      const double ps = discs * static_cast<double>(steps);
+      std::printf("%s,%zu,%zu,%zu,%s,%ld,%.2f,%.2f,%.2f,%.2f,%.0f\n", label.c_str(), sim.discs().size(),
+                  sim.bonds().size(), touching, th.c_str(), steps, secs * 1e9 / ps, secs * 1e9 / inter,
+                  ps / secs / 1e6, inter / secs / 1e6, peak_rss_bytes() / discs);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

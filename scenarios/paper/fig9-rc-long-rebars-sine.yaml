@@ -1,0 +1,23 @@
+# Paper Fig. 9 (model 1): RC pier with rebars over the full height, sine of 980 gal and
+# 0.2 s period; steel E = 15 × concrete. Expect cracks along the bars and crossing shear
+# cracks between them.
+name: RC pier, long rebars, 980 gal sine (paper Fig. 9)
+seed: 1
+structure:
+  template: rc_pier
+  width: 1.0 m
+  height: 3.0 m
+  thickness: 0.5 m
+  packing: {kind: triangular, diameter: 50 mm}
+  rebars: {length: long, count: 2, cover: 125 mm}
+materials:
+  concrete: ../../materials/c30.material.yaml
+  rebar: {file: ../../materials/steel.material.yaml, stiffness_scale: 2.475}   # paper: E = 15 × E_c = 495 GPa
+load:
+  gravity: on
+  gravity_ramp: 20 ms
+  top_mass: 35000 kg            # the deck the pier carries (35 t over this 0.5 m slice)
+  ground_motion: {apply: support, kind: sine, amplitude: 980 gal, period: 0.2 s, cycles: 5, ramp_cycles: 1}
+duration: 1.0 s
+damping: {ratio: 0.02, frequency: 5 Hz}
+output: {frames_every: 10 ms, series_every: 0.5 ms}
