@@ -17,38 +17,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The block of test_run_file.cpp: compressed between platens until it cracks, so bonds break,
-// contacts form and the Verlet list is rebuilt while it runs (~500 steps).
+// The block of test_run_file.cpp with gravity as well: gravity and a moving platen both feed
+// the energy account (~500 steps).
 solver::Model compressed_block(int threads, double cohesion = 30.0) {
-  const double r = 0.005;
-  solver::Material mat = fixtures::stiff_material(2e7, 5e6);
-  mat.beta = 1.002;
-  mat.cohesion = cohesion;
-  mat.dashpot_ratio = 0.1;
-  solver::Model model;
-  auto& a = model.assembly;
-  a.thickness = 0.1;
-  const int block = a.division_index("block");
-  const int platen = a.division_index("platen");
-  const int bottom = a.support_index("platen_bottom");
-  const int top = a.support_index("platen_top");
-  const int nx = 20, nz = 30;
-  const double h = std::sqrt(3.0) * r;
-  for (int k = -1; k <= nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      const bool is_platen = k < 0 || k == nz;
-      a.add(2 * r * (i + 0.5 * ((k + 2) % 2)), h * k, r, is_platen ? platen : block,
-            k < 0 ? bottom : (k == nz ? top : 0));
-    }
-  a.joints.push_back({block, platen, solver::JointKind::none});
-  model.materials = {mat, mat};
-  model.loads.gravity = 9.81;  // gravity and a moving platen: both feed the energy account
-  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, 0.0, -0.5}};
-  model.settings.threads = threads;
-  model.settings.duration = 2e-3;
-  model.name = "compressed block";
-  model.scenario_text = "name: compressed block\n";
-  return model;
+  return fixtures::compressed_block(threads, cohesion, 9.81, 2e-3);
 }
 
 std::string temp_path(const std::string& name) {

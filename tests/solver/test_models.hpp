@@ -37,4 +37,38 @@ inline solver::Model lattice(int nx, int nz, double r, double spacing, const sol
   return model;
 }
 
+// A lattice block between platens (20 × 30 discs), compressed by the top platen until it
+// cracks: bonds break, contacts form and the Verlet list is rebuilt while it runs.
+inline solver::Model compressed_block(int threads, double cohesion, double gravity, double duration) {
+  const double r = 0.005;
+  solver::Material mat = stiff_material(2e7, 5e6);
+  mat.beta = 1.002;
+  mat.cohesion = cohesion;
+  mat.dashpot_ratio = 0.1;
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int block = a.division_index("block");
+  const int platen = a.division_index("platen");
+  const int bottom = a.support_index("platen_bottom");
+  const int top = a.support_index("platen_top");
+  const int nx = 20, nz = 30;
+  const double h = std::sqrt(3.0) * r;
+  for (int k = -1; k <= nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      const bool is_platen = k < 0 || k == nz;
+      a.add(2 * r * (i + 0.5 * ((k + 2) % 2)), h * k, r, is_platen ? platen : block,
+            k < 0 ? bottom : (k == nz ? top : 0));
+    }
+  a.joints.push_back({block, platen, solver::JointKind::none});
+  model.materials = {mat, mat};
+  model.loads.gravity = gravity;
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, 0.0, -0.5}};
+  model.settings.threads = threads;
+  model.settings.duration = duration;
+  model.name = "compressed block";
+  model.scenario_text = "name: compressed block\n";
+  return model;
+}
+
 }  // namespace mdem::fixtures

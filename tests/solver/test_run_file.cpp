@@ -15,38 +15,7 @@ using namespace mdem;
 
 namespace {
 
-// A lattice block between platens, compressed until it cracks: every dataset gets rows.
-solver::Model compressed_block(int threads) {
-  const double r = 0.005;
-  solver::Material mat = fixtures::stiff_material(2e7, 5e6);
-  mat.beta = 1.002;
-  mat.cohesion = 30.0;
-  mat.dashpot_ratio = 0.1;
-  solver::Model model;
-  auto& a = model.assembly;
-  a.thickness = 0.1;
-  const int block = a.division_index("block");
-  const int platen = a.division_index("platen");
-  const int bottom = a.support_index("platen_bottom");
-  const int top = a.support_index("platen_top");
-  const int nx = 20, nz = 30;
-  const double h = std::sqrt(3.0) * r;
-  for (int k = -1; k <= nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      const bool is_platen = k < 0 || k == nz;
-      a.add(2 * r * (i + 0.5 * ((k + 2) % 2)), h * k, r, is_platen ? platen : block,
-            k < 0 ? bottom : (k == nz ? top : 0));
-    }
-  a.joints.push_back({block, platen, solver::JointKind::none});
-  model.materials = {mat, mat};
-  model.loads.gravity = 0.0;
-  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, 0.0, -0.5}};
-  model.settings.threads = threads;
-  model.settings.duration = 4e-4;
-  model.name = "compressed block";
-  model.scenario_text = "name: compressed block\n";
-  return model;
-}
+solver::Model compressed_block(int threads) { return fixtures::compressed_block(threads, 30.0, 0.0, 4e-4); }
 
 std::string run_to(const std::string& name, int threads) {
   const auto path = (std::filesystem::temp_directory_path() / name).string();
