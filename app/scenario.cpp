@@ -50,9 +50,13 @@ void set_length(const Node& s, const char* key, T& field) {
   if (auto v = s.optional(key)) field = v->quantity_positive(D::length);
 }
 
-solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diameter) {
+solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diameter, std::string* packing_kind) {
   const std::string kind = s["template"].choice({"specimen", "frame", "wall", "framed_wall", "rc_pier", "block"});
-  const auto packing = [&] { return read_packing(s["packing"]); };
+  const auto packing = [&] {
+    structures::PackingSpec p = read_packing(s["packing"]);
+    *packing_kind = p.kind == structures::PackingKind::triangular ? "triangular" : "random";
+    return p;
+  };
   if (kind == "specimen") {
     s.allow_only({"template", "width", "height", "thickness", "packing", "platen_rows"});
     structures::SpecimenSpec spec;
@@ -60,7 +64,11 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
     set_length(s, "height", spec.height);
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
-    if (auto v = s.optional("platen_rows")) spec.platen_rows = static_cast<int>(v->integer());
+    if (auto v = s.optional("platen_rows")) {
+      const int64_t rows = v->integer();
+      if (rows < 1 || rows > 10) v->fail("expected a whole number of rows from 1 to 10");
+      spec.platen_rows = static_cast<int>(rows);
+    }
     *mean_diameter = spec.packing.typical();
     return structures::make_specimen(spec, seed);
   }
@@ -145,6 +153,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
   solver::Assembly a = structures::triangular_block(nx, nz, d, support);
   if (auto v = s.optional("thickness")) a.thickness = v->quantity_positive(D::length);
   *mean_diameter = d;
+  *packing_kind = "triangular";
   return a;
 }
 
@@ -155,6 +164,7 @@ MaterialFile read_inline_material(const Node& n, double thickness) {
   MaterialFile m;
   m.name = n.path();
   m.thickness = thickness;
+  m.packing = "any";  // given for this structure: used as written
   solver::Material& mat = m.micro;
   mat.density = n["density"].quantity_positive(D::density);
   if (auto v = n.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
@@ -173,8 +183,8 @@ MaterialFile read_inline_material(const Node& n, double thickness) {
 
 // A material is a path to a material.yaml, or an inline map of micro-parameters; either may
 // be a map {file: ..., stiffness_scale: k} to scale the springs (e.g. steel = 15 × concrete).
-solver::Material read_material(const Node& n, double thickness, double mean_diameter, std::string* name,
-                               std::vector<std::string>* warnings) {
+solver::Material read_material(const Node& n, double thickness, double mean_diameter, const std::string& packing,
+                               std::string* name, std::vector<std::string>* warnings) {
   MaterialFile file;
   double scale = 1.0;
   if (n.is_scalar()) {
@@ -190,7 +200,7 @@ solver::Material read_material(const Node& n, double thickness, double mean_diam
     *name = n.path();
   }
   std::vector<std::string> w;
-  solver::Material m = material_for(file, thickness, mean_diameter, &w);
+  solver::Material m = material_for(file, thickness, mean_diameter, packing, &w);
   for (auto& s : w) warnings->push_back(n.path() + ": " + s);
   m.kn_pore *= scale;
   m.ks_pore *= scale;
@@ -284,7 +294,8 @@ Scenario read(const Node& root, const std::string& text) {
     model.settings.seed = static_cast<uint64_t>(seed);
   }
   double mean_diameter = 0.0;
-  model.assembly = read_structure(root["structure"], model.settings.seed, &mean_diameter);
+  std::string packing;  // the materials are adapted to it (a lattice has its own spring relations)
+  model.assembly = read_structure(root["structure"], model.settings.seed, &mean_diameter, &packing);
   const double t = model.assembly.thickness;
 
   // Materials per division: its own name, else `rebar`→`steel`, else `concrete`/`default`.
@@ -295,7 +306,7 @@ Scenario read(const Node& root, const std::string& text) {
     for (auto& [k, m] : cache)
       if (k == key) return m;
     std::string name;
-    cache.emplace_back(key, read_material(mats[key], t, mean_diameter, &name, &sc.warnings));
+    cache.emplace_back(key, read_material(mats[key], t, mean_diameter, packing, &name, &sc.warnings));
     return cache.back().second;
   };
   for (const auto& division : model.assembly.division_names) {

@@ -4,16 +4,16 @@
 // scales with them (C = κ·k_n,p·(β − 1)·d) and the test is quasi-static: multiplying all springs
 // by s multiplies every stress by s and leaves every strain unchanged. So E is matched by one
 // factor, not fitted, and the strength fit can compare f'c·(E_target/E_measured) with the
-// target at each trial point. The fit then has two unknowns (β − 1 and κ) for two targets.
+// target at each trial point. At a fixed κ both strengths also scale with β − 1, so f'c/f_t is
+// a function of κ alone: NLopt searches one dimension, β − 1 and the scale follow by proportion.
 #include "calibrate/calibrate.hpp"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <sstream>
 #include <stdexcept>
 
@@ -472,11 +472,9 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
     say("verification " + std::to_string(pass + 1) + ": f'c " + mpa(ev.measured.compressive_strength.mean) + " (" +
         pct(rc) + "), f_t " + mpa(ev.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " +
         gpa(ev.measured.youngs_modulus.mean) + " (" + pct(rE) + ")");
-    const double lt = mix_.tensile_strength / pr.ft, lc = mix_.compressive_strength / pr.fc;
+    // Done when within tolerance, or (out of reach) when the misfit is split as asked and E holds.
     const bool balanced = std::abs(std::log(strain_factor(pr))) < 0.5 * options_.strength_tolerance;
     if (misfit(ev.measured) <= 1.0 || (balanced && std::abs(rE) <= options_.modulus_tolerance)) break;
-    (void)lt;
-    (void)lc;
     final_point.strain_limit *= strain_factor(pr);
     final_point.scale *= pr.factor;
   }
@@ -493,11 +491,10 @@ void Calibrator::fit_tension_only(const Point& start, Point& final_point, Evalua
   for (int it = 0; it < std::max(1, options_.max_evaluations); ++it) {
     Evaluation e;
     const Predicted pr = strength(p, &e);
-    const auto [rc, rt, rE] = relative_errors(e.measured);
+    const auto errors = relative_errors(e.measured);
     say("  fit " + std::to_string(evaluations_) + ": beta-1 = " + fmt("%.3e", p.strain_limit) + " -> f_t " +
-        mpa(e.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " + gpa(e.measured.youngs_modulus.mean) + " (" +
-        pct(rE) + ")");
-    (void)rc;
+        mpa(e.measured.tensile_strength.mean) + " (" + pct(errors[1]) + "), E " + gpa(e.measured.youngs_modulus.mean) +
+        " (" + pct(errors[2]) + ")");
     const double raw = misfit(e.measured);
     if (raw < best_raw) {
       best_raw = raw;
@@ -543,6 +540,11 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
 
   const auto [ec, et, eE] = relative_errors(out_.measured);
   const double tol = options_.strength_tolerance;
+  std::string rate_note;
+  if (options_.rate_check && std::max(out_.rate_change_compression, out_.rate_change_tension) > 0.02)
+    rate_note = "halving the loading rate changed the mean peak by " +
+                fmt("%.1f%%", 100.0 * std::max(out_.rate_change_compression, out_.rate_change_tension)) +
+                " (more than 2%): the seeds' crack paths branched; more seeds narrow it";
   out_.objective = std::pow(std::log1p(ec), 2) + std::pow(std::log1p(et), 2);
   out_.reached = misfit(out_.measured) <= 1.0;
   if (!out_.reached) {
@@ -568,8 +570,9 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
     o << "f_t " << mpa(out_.measured.tensile_strength.mean) << " (" << pct(et) << "), E "
       << gpa(out_.measured.youngs_modulus.mean) << " (" << pct(eE) << ")";
     out_.note = o.str();
-    say(out_.note);
   }
+  if (!rate_note.empty()) out_.note += (out_.note.empty() ? "" : "; ") + rate_note;
+  if (!out_.note.empty()) say(out_.note);
 }
 
 Calibration Calibrator::run() {

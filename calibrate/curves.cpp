@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "solver/h5_file.hpp"
 
@@ -22,6 +23,31 @@ void commit(const std::string& tmp, const std::string& path) {
   }
 }
 
+// The samples written: every k-th so that a curve has at most kMaxPoints, and always the peak
+// and the last one (the tests sample far more densely, to resolve the peak).
+constexpr std::size_t kMaxPoints = 400;
+
+std::vector<std::size_t> kept(const LabCurve& c) {
+  const std::size_t n = c.stress.size();
+  std::vector<std::size_t> out;
+  if (n == 0) return out;
+  const std::size_t stride = (n + kMaxPoints - 1) / kMaxPoints;
+  std::size_t peak = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (c.stress[k] > c.stress[peak]) peak = k;
+  for (std::size_t k = 0; k < n; ++k)
+    if (k % stride == 0 || k == peak || k + 1 == n) out.push_back(k);
+  return out;
+}
+
+template <typename T>
+std::vector<T> pick(const std::vector<T>& v, const std::vector<std::size_t>& idx) {
+  std::vector<T> out;
+  out.reserve(idx.size());
+  for (std::size_t k : idx) out.push_back(v[k]);
+  return out;
+}
+
 }  // namespace
 
 void write_curves_csv(const std::string& path, const Calibration& c) {
@@ -34,7 +60,7 @@ void write_curves_csv(const std::string& path, const Calibration& c) {
     for (const SeedTests& t : c.tests) {
       for (const LabResult* r : {&t.compression, &t.tension}) {
         const LabCurve& k = r->curve;
-        for (std::size_t i = 0; i < k.stress.size(); ++i) {
+        for (std::size_t i : kept(k)) {
           std::snprintf(line, sizeof line, "%s,%llu,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld\n", lab_test_name(r->kind),
                         static_cast<unsigned long long>(t.seed), k.time[i], k.strain[i], k.gauge_strain[i],
                         k.stress[i], k.lateral_strain[i], static_cast<long long>(k.cracks_tension[i]),
@@ -119,13 +145,14 @@ void write_curves_h5(const std::string& path, const Calibration& c) {
         const std::string g = std::string("/tests/") + lab_test_name(r->kind) + "/seed_" + std::to_string(t.seed);
         f.group(g);
         const LabCurve& k = r->curve;
-        f.write(g + "/time", k.time);
-        f.write(g + "/strain", k.strain);
-        f.write(g + "/gauge_strain", k.gauge_strain);
-        f.write(g + "/stress", k.stress);
-        f.write(g + "/lateral_strain", k.lateral_strain);
-        f.write(g + "/cracks_tension", k.cracks_tension);
-        f.write(g + "/cracks_shear", k.cracks_shear);
+        const std::vector<std::size_t> idx = kept(k);
+        f.write(g + "/time", pick(k.time, idx));
+        f.write(g + "/strain", pick(k.strain, idx));
+        f.write(g + "/gauge_strain", pick(k.gauge_strain, idx));
+        f.write(g + "/stress", pick(k.stress, idx));
+        f.write(g + "/lateral_strain", pick(k.lateral_strain, idx));
+        f.write(g + "/cracks_tension", pick(k.cracks_tension, idx));
+        f.write(g + "/cracks_shear", pick(k.cracks_shear, idx));
         f.attr(g, "seed", static_cast<int64_t>(t.seed));
         f.attr(g, "peak_stress", r->peak_stress);
         f.attr(g, "strain_at_peak", r->strain_at_peak);

@@ -8,7 +8,8 @@
 namespace mdem::calibrate {
 
 // Columns: test,seed,time,strain,gauge_strain,stress,lateral_strain,cracks_tension,cracks_shear
-// (SI: s, -, -, Pa, -, counts). Written to a temporary name, then renamed. Throws std::runtime_error.
+// (SI: s, -, -, Pa, -, counts); at most 400 samples per curve (every k-th, plus the peak and the
+// last). Written to a temporary name, then renamed. Throws std::runtime_error.
 void write_curves_csv(const std::string& path, const Calibration& c);
 
 // /tests/<compression|tension>/seed_<k>/<column> datasets with the results as attributes, plus

@@ -71,7 +71,10 @@ SheetElasticity network_elasticity(double kn, double ks, double thickness, doubl
 SheetElasticity from_sheet(const SheetElasticity& sheet, PlaneMode mode);
 SheetElasticity to_sheet(const SheetElasticity& e, PlaneMode mode);
 
-// Elastic data and strength-ish parameters → micro-parameters, without a fit.
+// Elastic data and strength-ish parameters → micro-parameters, without a fit. The defaults of
+// the model and strength fields are those `mdem calibrate` found for C30 on the default specimen
+// (100 mm × 200 mm, 5–10 mm gravel; materials/c30.material.yaml): a starting point, not a
+// calibration. For another mix, β − 1 ≈ 1.65·f_t/E keeps f_t roughly; κ sets f'c/f_t.
 struct ElasticInput {
   double youngs_modulus = 0.0;       // E [Pa]
   double poisson_ratio = 0.2;        // ν
@@ -88,17 +91,17 @@ struct ElasticInput {
   // an intact bond of touching discs under compression has k = k_pore + k_contact; the pore
   // share is w = k_pore / k, the same in both directions. The composite springs follow from the
   // wave speeds at S_eff = BondDensity{bond_density, touching_density}.effective(w).
-  double pore_share = 0.5;
+  double pore_share = 0.8;
   double stiffness_scale = 1.0;  // multiplies every spring (the virtual test's E correction)
   double shear_ratio = 0.0;      // ks/kn of both parts; 0: from the wave speeds (composite_stiffness)
   // Strength: β = 1 + strain_limit; C = cohesion_ratio · k_n,pore · strain_limit · d, i.e. the
   // cohesion as a multiple of the tensile break force of a bond of length d.
-  double strain_limit = 1e-4;    // β − 1 of eq. 6
-  double cohesion_ratio = 1.0;   // C / (k_n,p (β − 1) d)
-  double alpha = 1.05;           // bonding range of eq. 3
-  double pore_friction = 0.5;    // μ of eq. 7
-  double contact_friction = 0.5; // μ_c of element springs
-  double dashpot_ratio = 0.0;
+  double strain_limit = 1.45e-4;  // β − 1 of eq. 6
+  double cohesion_ratio = 3.2;    // C / (k_n,p (β − 1) d)
+  double alpha = 1.5;             // bonding range of eq. 3
+  double pore_friction = 0.5;     // μ of eq. 7
+  double contact_friction = 0.5;  // μ_c of element springs
+  double dashpot_ratio = 0.5;     // dashpots on every spring, fraction of critical
 };
 
 // The derived micro-parameters; what was derived is also returned as text (one line per value,

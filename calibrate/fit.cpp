@@ -59,8 +59,10 @@ FitResult fit(const Objective& objective, std::vector<double> start, const FitBo
     if (!(bounds.lower[k] < bounds.upper[k])) throw std::invalid_argument("fit: lower bound not below upper bound");
     start[k] = std::clamp(start[k], bounds.lower[k], bounds.upper[k]);
   }
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(o.algorithm.c_str());
-  if (static_cast<int>(algorithm) < 0) throw std::invalid_argument("fit: unknown NLopt algorithm " + o.algorithm);
+  // Held as int: the −1 of an unknown name is not a valid enumerator.
+  const int code = static_cast<int>(nlopt_algorithm_from_string(o.algorithm.c_str()));
+  if (code < 0) throw std::invalid_argument("fit: unknown NLopt algorithm " + o.algorithm);
+  const auto algorithm = static_cast<nlopt_algorithm>(code);
   nlopt_opt opt = nlopt_create(algorithm, n);
   if (!opt) throw std::invalid_argument("fit: NLopt cannot create " + o.algorithm);
   Context c;

@@ -55,7 +55,7 @@ fit:
   fit_evaluations: 8
   simulations: 126
   threads: 2
-  wall_time: 185.8460683 s
+  wall_time: 134.2130219 s
   objective: 0.0003891573711
   reached: yes
   strength_tolerance: 0.03
@@ -63,7 +63,7 @@ fit:
   reachable_ratio: {low: 4.519538568, high: 20.61151374}
   rate_change_compression: 0.03035327889
   rate_change_tension: 0.0007662639198
-  note: ""
+  note: "halving the loading rate changed the mean peak by 3.0% (more than 2%): the seeds' crack paths branched; more seeds narrow it"
 curves:
   - "brick-masonry.curves.csv"
   - "brick-masonry.curves.h5"

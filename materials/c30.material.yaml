@@ -56,7 +56,7 @@ fit:
   fit_evaluations: 8
   simulations: 125
   threads: 2
-  wall_time: 154.1475137 s
+  wall_time: 180.2801181 s
   objective: 0.0005097687025
   reached: yes
   strength_tolerance: 0.03

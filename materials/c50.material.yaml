@@ -56,7 +56,7 @@ fit:
   fit_evaluations: 11
   simulations: 155
   threads: 2
-  wall_time: 239.9025952 s
+  wall_time: 194.4483381 s
   objective: 0.0009267985952
   reached: yes
   strength_tolerance: 0.03

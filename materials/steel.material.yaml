@@ -55,7 +55,7 @@ fit:
   fit_evaluations: 2
   simulations: 30
   threads: 2
-  wall_time: 18.79063724 s
+  wall_time: 15.37788978 s
   objective: 1.027928745e-05
   reached: yes
   strength_tolerance: 0.03

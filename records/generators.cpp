@@ -12,8 +12,14 @@ namespace {
 
 // Number of steps covering length with a step no longer than dt. The 1e-9 slack keeps
 // 1.0/0.01 at 100 steps rather than 101 from round-off.
+// A generated motion of more than kMaxSamples samples (400 MB) is refused, not attempted.
+constexpr double kMaxSamples = 5e7;
 std::size_t steps_for(double length, double dt) {
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / dt - 1e-9)));
+  const double steps = std::ceil(length / dt - 1e-9);
+  if (!(steps <= kMaxSamples))
+    throw InputError("ground motion: " + std::to_string(length) + " s sampled every " + std::to_string(dt) +
+                     " s would take more than 5e7 samples; shorten it or sample it more coarsely");
+  return std::max<std::size_t>(1, static_cast<std::size_t>(steps));
 }
 
 }  // namespace

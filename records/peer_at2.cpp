@@ -77,6 +77,8 @@ Record read_peer_at2(const std::string& path) {
          "expected a 4-line PEER AT2 header, the file ends after " + std::to_string(lines.size()) + " line(s)");
   const double to_si = header_units(path, lines[2]);
   const NptsDt h = header_npts_dt(path, lines[3]);
+  std::size_t text_bytes = 0;
+  for (const auto& l : lines) text_bytes += l.size() + 1;
 
   Record r;
   r.description = text::trim(lines[1]);
@@ -87,7 +89,8 @@ Record read_peer_at2(const std::string& path) {
   r.acceleration.dt = h.dt;
   r.acceleration.after_end = TimeSeries::AfterEnd::zero;
   auto& v = r.acceleration.values;
-  v.reserve(r.npts);
+  // The header's NPTS is not trusted for memory: a value takes at least two bytes of text.
+  v.reserve(std::min<std::size_t>(r.npts, text_bytes / 2 + 1));
   int last_data_line = header_lines;
   for (std::size_t li = header_lines; li < lines.size(); ++li) {
     const int line_no = int(li) + 1;

@@ -131,7 +131,9 @@ Record read_two_column(const std::string& path, double to_si, UnevenStep uneven)
   } else {
     double min_step = time[1] - time[0];
     for (std::size_t k = 2; k < n; ++k) min_step = std::min(min_step, time[k] - time[k - 1]);
-    const auto m = static_cast<std::size_t>(std::ceil((time[n - 1] - time[0]) / min_step - 1e-9));
+    // Checked in double first: a tiny step would overflow the cast.
+    const double steps = std::ceil((time[n - 1] - time[0]) / min_step - 1e-9);
+    const auto m = steps > 100.0 * double(n) ? 100 * n + 1 : static_cast<std::size_t>(steps);
     if (m > 100 * n)
       fail(path, t.rows[off].line, t.rows[off].fields[0].column,
            "expected steps of similar size to resample, the smallest (" + format_number(min_step) +

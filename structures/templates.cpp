@@ -15,6 +15,8 @@ namespace mdem::structures {
 namespace {
 
 constexpr double kRowPitch = 0.86602540378443864676;  // √3/2: row spacing of the lattice per d
+// Largest model a template builds (≈ 20 GB of solver state); more is a typo, refused before building.
+constexpr double kMaxDiscs = 3e7;
 
 std::string num(double v) {
   std::string s = std::to_string(v);
@@ -178,7 +180,13 @@ class Builder {
     if (bounds_.width() < d - tol || bounds_.height() < d - tol)
       throw InputError("structure.packing.diameter: " + num(d) + " m discs do not fit in the " + num(bounds_.width()) +
                        " m × " + num(bounds_.height()) + " m structure");
-    lattice_rows_ = static_cast<long>(std::floor((bounds_.height() - d + tol) / h)) + 1;
+    const double rows = std::floor((bounds_.height() - d + tol) / h) + 1.0;
+    const double cols = std::floor((bounds_.width() - d + tol) / d) + 1.0;
+    if (!(rows * cols <= kMaxDiscs))
+      throw InputError("structure.packing.diameter: " + num(d) + " m discs in a " + num(bounds_.width()) + " m × " +
+                       num(bounds_.height()) + " m structure would be more than the " + num(kMaxDiscs) +
+                       " discs a model may have");
+    lattice_rows_ = static_cast<long>(rows);
     for (long j = 0; j < lattice_rows_; ++j) {
       const double z = bounds_.z0 + r + static_cast<double>(j) * h;
       const double x0 = bounds_.x0 + r + ((j & 1) ? r : 0.0);
@@ -189,6 +197,11 @@ class Builder {
 
   void random_fill() {
     const SizeDistribution& sizes = plan_.packing.sizes;
+    const double dmin = sizes.smallest();
+    if (!(bounds_.width() * bounds_.height() / (dmin * dmin * kRowPitch) <= kMaxDiscs))
+      throw InputError("structure.packing: " + num(dmin) + " m gravel in a " + num(bounds_.width()) + " m × " +
+                       num(bounds_.height()) + " m structure would be more than the " + num(kMaxDiscs) +
+                       " discs a model may have");
     Discs floor;
     if (plan_.supports != Supports::none) {
       // Deposit on the top row of the supports, so the lowest discs touch them.
@@ -488,6 +501,10 @@ Assembly triangular_block(int64_t nx, int64_t nz, double d, BlockSupport support
   if (support != BlockSupport::none && support_rows < 1)
     throw InputError("block.support_rows: expected at least 1, got " + std::to_string(support_rows));
   const int64_t srows = support == BlockSupport::none ? 0 : (support == BlockSupport::ground ? 1 : 2) * support_rows;
+  // Counted in double first, so an absurd size is an error, not an overflow.
+  if (!(double(nx) * (double(nz) + double(srows)) <= kMaxDiscs))
+    throw InputError("block: " + std::to_string(nx) + " × " + std::to_string(nz) + " discs is more than the " +
+                     num(kMaxDiscs) + " a model may have");
   const std::size_t n = static_cast<std::size_t>(nx * (nz + srows));
   Assembly a;
   a.x.reserve(n); a.z.reserve(n); a.radius.reserve(n); a.division.reserve(n); a.support.reserve(n);

@@ -1,0 +1,4 @@
+structure: {template: block, nx: 2, nz: 2, diameter: 20 mm}
+materials: {concrete: {file: ../../fuzz/seeds/material/fuzz-c30.material.yaml}}
+load: {ground_motion: {apply: support, kind: sine, amplitude: 1 g, period: 1e-300 s, duration: 1 s}}
+duration: 1 ms

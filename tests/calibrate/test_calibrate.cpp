@@ -1,0 +1,143 @@
+// The whole calibration on small specimens: it recovers known micro-parameters, and it says so
+// plainly when f'c/f_t is out of the model's reach.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "calibrate/calibrate.hpp"
+
+namespace mc = mdem::calibrate;
+
+namespace {
+
+// Small specimens (about 100 discs): seconds per calibration. One seed's f'c jumps by a few
+// percent where its crack path branches as κ changes; over six seeds f'c/f_t rises with κ with
+// bumps of about 2% (measured on κ = 2.2 ... 3.1 in steps of 5%).
+mc::Mix small_mix() {
+  mc::Mix mix;
+  mix.name = "small";
+  mix.youngs_modulus = 33e9;
+  mix.poisson_ratio = 0.2;
+  mix.density = 2400.0;
+  mix.compressive_strength = 30e6;
+  mix.tensile_strength = 2.9e6;
+  mix.specimen.width = 0.040;
+  mix.specimen.height = 0.080;
+  mix.specimen.sizes = mdem::structures::SizeDistribution::uniform(0.004, 0.008);
+  mix.seeds = {1, 2, 3, 4, 5, 6};
+  mix.alpha = 1.5;
+  return mix;
+}
+
+}  // namespace
+
+TEST(Eurocode, MeanTensileStrength) {
+  // C30/37: f_cm = 38 MPa, f_ck = 30 MPa, f_ctm = 0.30·30^(2/3) = 2.896 MPa (EN 1992-1-1 table 3.1: 2.9).
+  EXPECT_NEAR(mc::eurocode_tensile_strength(38e6) / 1e6, 2.8965, 1e-4);
+  // C50/60: f_ck = 50 → 4.07 MPa.
+  EXPECT_NEAR(mc::eurocode_tensile_strength(58e6) / 1e6, 4.0716, 1e-4);
+}
+
+TEST(Calibrate, RecoversKnownMicroParameters) {
+  // Targets measured at a known (C, β); the calibration starts from another cohesion and must
+  // find both within 5%. The shear ratio and α are given, so only β, C and the scale are free.
+  // Dashpots at 0.6 of critical (default 0.5) smooth f'c(κ) on these small specimens: f'c/f_t
+  // then rises monotonically over κ = 2.2 ... 3.1 (slope d ln(f'c/f_t)/d ln κ ≈ 0.6 near 2.4).
+  mc::Mix mix = small_mix();
+  mix.dashpot_ratio = 0.6;
+  mc::CalibrationOptions o;
+  o.threads = 2;
+  o.rate_check = false;
+  const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, o.threads);
+  mc::ElasticInput in = mc::calibration_input(mix, specimens, 1.5);
+  const double kappa = 2.4, eps = 1.2e-4, shear = 0.35;
+  in.cohesion_ratio = kappa;
+  in.strain_limit = eps;
+  in.shear_ratio = shear;
+  in.stiffness_scale = 1.15;
+  const mdem::solver::Material known = mc::material_from_elastic(in);
+  // Measure again at the loading rates (set from the targets) the calibration will use.
+  mc::Evaluation e = mc::evaluate(specimens, known, mix, o);
+  for (int k = 0; k < 1; ++k) {
+    mix.youngs_modulus = e.measured.youngs_modulus.mean;
+    mix.compressive_strength = e.measured.compressive_strength.mean;
+    mix.tensile_strength = e.measured.tensile_strength.mean;
+    e = mc::evaluate(specimens, known, mix, o);
+  }
+  mix.youngs_modulus = e.measured.youngs_modulus.mean;
+  mix.compressive_strength = e.measured.compressive_strength.mean;
+  mix.tensile_strength = e.measured.tensile_strength.mean;
+  mix.poisson_ratio = e.measured.poisson_ratio.mean;
+  mix.shear_ratio = shear;
+  std::printf("known: E %.2f GPa, f'c %.2f MPa, f_t %.3f MPa, f'c/f_t %.2f\n", mix.youngs_modulus / 1e9,
+              mix.compressive_strength / 1e6, mix.tensile_strength / 1e6,
+              mix.compressive_strength / mix.tensile_strength);
+
+  o.start_cohesion_ratio = 1.25;  // half the known value
+  // Tighter than the default 3%, so the parameters must be close: 1.5% on f'c/f_t is 2.5% on κ.
+  o.strength_tolerance = 0.015;
+  o.modulus_tolerance = 0.015;
+  o.max_evaluations = 12;
+  const mc::Calibration c = mc::calibrate(mix, o);
+  for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
+  EXPECT_NEAR(c.cohesion_ratio / kappa, 1.0, 0.05);
+  EXPECT_NEAR(c.strain_limit / eps, 1.0, 0.05);
+  EXPECT_NEAR(c.material.cohesion / known.cohesion, 1.0, 0.05);
+  EXPECT_NEAR((c.material.beta - 1.0) / (known.beta - 1.0), 1.0, 0.05);
+  EXPECT_NEAR(c.material.kn_pore / known.kn_pore, 1.0, 0.05);
+}
+
+TEST(Calibrate, SaysPlainlyWhenTheRatioIsOutOfReach) {
+  // f'c/f_t = 2 (a steel-like ratio) is below what the model reaches at α = 1.5 (about 3 with
+  // the lowest cohesion): not reached, a note with the reachable range, and the nearest fit.
+  mc::Mix mix = small_mix();
+  mix.seeds = {1, 2};
+  mix.tensile_strength = 15e6;
+  mc::CalibrationOptions o;
+  o.threads = 2;
+  o.rate_check = false;
+  o.max_evaluations = 1;
+  const mc::Calibration c = mc::calibrate(mix, o);
+  for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
+  EXPECT_FALSE(c.reached);
+  ASSERT_EQ(c.ratio_ranges.size(), 1u);
+  EXPECT_GT(c.ratio_ranges[0].low, 2.0);
+  EXPECT_NE(c.note.find("out of reach"), std::string::npos) << c.note;
+  EXPECT_NE(c.note.find("the model reaches"), std::string::npos) << c.note;
+  // The nearest fit splits the misfit between the strengths (priority both): f'c above, f_t
+  // below the target.
+  EXPECT_LT(c.measured.tensile_strength.mean, mix.tensile_strength);
+  EXPECT_GT(c.measured.compressive_strength.mean, mix.compressive_strength);
+}
+
+TEST(Calibrate, RejectsInconsistentMixes) {
+  mc::Mix mix = small_mix();
+  mix.tensile_strength = 40e6;  // f_t ≥ f'c
+  EXPECT_THROW(mc::calibrate(mix, {}), std::invalid_argument);
+  mix = small_mix();
+  mix.poisson_ratio = 0.5;
+  EXPECT_THROW(mc::calibrate(mix, {}), std::invalid_argument);
+  mix = small_mix();
+  mix.seeds.clear();
+  EXPECT_THROW(mc::calibrate(mix, {}), std::invalid_argument);
+}
+
+TEST(Evaluate, SameResultsForAnyThreadCount) {
+  // Each virtual test is one single-threaded Simulation; the threads only share out the tests,
+  // and the results are gathered by index, so --threads changes nothing, bit for bit.
+  mc::Mix mix = small_mix();
+  mix.seeds = {1, 2};
+  const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, 1);
+  const mdem::solver::Material m = mc::material_from_elastic(mc::calibration_input(mix, specimens, 1.5));
+  mc::CalibrationOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const mc::Evaluation a = mc::evaluate(specimens, m, mix, one), b = mc::evaluate(specimens, m, mix, two);
+  ASSERT_EQ(a.tests.size(), b.tests.size());
+  for (std::size_t k = 0; k < a.tests.size(); ++k) {
+    EXPECT_EQ(a.tests[k].compression.peak_stress, b.tests[k].compression.peak_stress);
+    EXPECT_EQ(a.tests[k].tension.peak_stress, b.tests[k].tension.peak_stress);
+    EXPECT_EQ(a.tests[k].compression.curve.stress, b.tests[k].compression.curve.stress);
+  }
+}
