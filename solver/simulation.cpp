@@ -531,9 +531,9 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
       vmax = std::max(vmax, std::sqrt(et / rho_t));
     }
   }
-  // Element springs count where they act now (overlap) or will act at once: unbonded
-  // neighbours that (nearly) touch. A bonded pair that merely touches adds its contact
-  // spring only under compression, and the safety factor covers that doubling.
+  // Each bond above already counts its element spring (in parallel under compression). Other
+  // pairs count where they act now (overlap) or will act at once: unbonded neighbours that
+  // (nearly) touch.
   for (std::size_t q = 0; q < c.size(); ++q) {
     const auto i = static_cast<std::size_t>(c.i[q]), j = static_cast<std::size_t>(c.j[q]);
     const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
@@ -550,15 +550,24 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   double spring_mass = std::numeric_limits<double>::max();
   for (std::size_t k = 0; k < n; ++k)
     if (k_sum[k] > 0.0 && d.support[k] == 0) spring_mass = std::min(spring_mass, std::sqrt(d.mass[k] / k_sum[k]));
+  // Dashpots shrink the stable step of the explicit scheme: ω·Δt < 2(√(1+ζ²) − ζ). With
+  // ω ≤ sqrt(2Σk/m) (Gershgorin) and ζ of a mode up to twice a spring's (relative-velocity
+  // dashpots on both sides), Δt ≤ √2·(√(1+4ζ²) − 2ζ)·sqrt(m/Σk); it binds above ζ ≈ 0.55.
+  double zeta = 0.0;
+  for (const PairParams& p : t.rows) zeta = std::max(zeta, p.dashpot_ratio);
+  const double damped = std::sqrt(2.0) * (std::sqrt(1.0 + 4.0 * zeta * zeta) - 2.0 * zeta);
   TimeStepChoice choice;
-  choice.spring_mass = s.dt_safety * spring_mass;
+  choice.spring_mass = std::min(s.dt_safety, damped) * spring_mass;
   choice.eq11 = vmax > 0.0 ? 0.5 * dmin / vmax : std::numeric_limits<double>::max();
   if (s.dt > 0.0) {
     choice.dt = s.dt;
     choice.criterion = "given in the input";
   } else if (choice.spring_mass <= choice.eq11) {
     choice.dt = choice.spring_mass;
-    choice.criterion = "spring-mass limit " + std::to_string(s.dt_safety) + " x min sqrt(m/sum k)";
+    choice.criterion = damped < s.dt_safety
+                           ? "spring-mass limit with dashpots (zeta " + std::to_string(zeta) + ") " +
+                                 std::to_string(damped) + " x min sqrt(m/sum k)"
+                           : "spring-mass limit " + std::to_string(s.dt_safety) + " x min sqrt(m/sum k)";
   } else {
     choice.dt = choice.eq11;
     choice.criterion = "eq. 11: 0.5 x D_min / V_p";
