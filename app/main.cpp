@@ -8,6 +8,7 @@
 #include "app/demo_command.hpp"
 #include "app/run_command.hpp"
 #include "mdem/input_error.hpp"
+#include "reports/calibration_report.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -91,7 +92,10 @@ int main(int argc, char** argv) {
       opt.stage_times = parse_times(stages);
       opt.pdf = !no_pdf;
       opt.animation = !no_animation;
-      mdem::reports::generate_report(report_inputs, report_out, opt);
+      if (report_inputs.size() == 1 && mdem::reports::is_calibration_file(report_inputs[0]))
+        mdem::reports::generate_calibration_report(report_inputs[0], report_out);
+      else
+        mdem::reports::generate_report(report_inputs, report_out, opt);
       std::cout << "wrote " << (std::filesystem::path(report_out) / "report.html").string() << "\n";
       return 0;
     }

@@ -167,6 +167,14 @@ PlotResult skipped(const std::string& key, const std::string& title, const std::
 
 }  // namespace
 
+PlotResult plot_lines(const std::string& figdir, const std::string& key, const std::string& title,
+                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines) {
+  std::vector<Curve> curves;
+  for (const LineSeries& l : lines) curves.push_back({l.x, l.y, l.label, static_cast<PLINT>(l.colour)});
+  Plotter p(figdir, "");
+  return p.plot(key, title, xlabel, ylabel, curves);
+}
+
 bool plplot_available(std::string& why) {
   if (has_device("pngcairo")) return true;
   why = "PLplot has no pngcairo driver (install the Debian package plplot-driver-cairo)";

@@ -25,4 +25,15 @@ bool plplot_available(std::string& why);
 std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary, const std::string& figdir,
                                    const std::string& prefix);
 
+// A line of a plot for callers outside this file (e.g. calibration curves). Colours: 1 black,
+// 2 red, 3 blue, 4 green, 5 orange, 6 purple, 7 light grey.
+struct LineSeries {
+  std::vector<double> x, y;
+  std::string label;
+  int colour = 1;
+};
+// Writes <figdir>/<key>.png and .svg with these lines.
+PlotResult plot_lines(const std::string& figdir, const std::string& key, const std::string& title,
+                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines);
+
 }  // namespace mdem::reports
