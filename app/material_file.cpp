@@ -96,6 +96,29 @@ MaterialProperties properties_of(const calibrate::Measured& m) {
 
 }  // namespace
 
+solver::Material read_micro(const Node& micro, bool all_required) {
+  micro.allow_only({"density", "packing_fraction", "kn_contact", "ks_contact", "kn_pore", "ks_pore", "alpha", "beta",
+                    "cohesion", "pore_friction", "contact_friction", "dashpot_ratio"});
+  solver::Material mat;
+  // Keys a calibration always writes; inline materials may leave them at solver::Material's defaults.
+  auto strength = [&](const char* key) -> std::optional<Node> {
+    return all_required ? std::optional<Node>(micro[key]) : micro.optional(key);
+  };
+  mat.density = micro["density"].quantity_positive(D::density);
+  if (auto v = micro.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
+  mat.kn_contact = micro["kn_contact"].quantity_non_negative(D::stiffness);
+  mat.ks_contact = micro["ks_contact"].quantity_non_negative(D::stiffness);
+  mat.kn_pore = micro["kn_pore"].quantity_positive(D::stiffness);
+  mat.ks_pore = micro["ks_pore"].quantity_non_negative(D::stiffness);
+  if (auto v = strength("alpha")) mat.alpha = v->range(1.0, 3.0, false, false);
+  if (auto v = strength("beta")) mat.beta = v->range(1.0, 10.0, true, false);
+  if (auto v = strength("cohesion")) mat.cohesion = v->quantity_non_negative(D::force);
+  if (auto v = strength("pore_friction")) mat.pore_friction = v->non_negative();
+  if (auto v = strength("contact_friction")) mat.contact_friction = v->non_negative();
+  if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
+  return mat;
+}
+
 MaterialFile load_material_file(const std::string& path) {
   const Node root = Node::load_file(path);
   if (!root.is_map()) root.fail("expected a material file (docs/input-format.md, \"material.yaml\")");
@@ -103,22 +126,7 @@ MaterialFile load_material_file(const std::string& path) {
   MaterialFile m;
   if (auto v = root.optional("material")) m.name = v->text();
 
-  const Node micro = root["micro"];
-  micro.allow_only({"density", "packing_fraction", "kn_contact", "ks_contact", "kn_pore", "ks_pore", "alpha", "beta",
-                    "cohesion", "pore_friction", "contact_friction", "dashpot_ratio"});
-  solver::Material& mat = m.micro;
-  mat.density = micro["density"].quantity_positive(D::density);
-  if (auto v = micro.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
-  mat.kn_contact = micro["kn_contact"].quantity_non_negative(D::stiffness);
-  mat.ks_contact = micro["ks_contact"].quantity_non_negative(D::stiffness);
-  mat.kn_pore = micro["kn_pore"].quantity_positive(D::stiffness);
-  mat.ks_pore = micro["ks_pore"].quantity_non_negative(D::stiffness);
-  mat.alpha = micro["alpha"].range(1.0, 3.0, false, false);
-  mat.beta = micro["beta"].range(1.0, 10.0, true, false);
-  mat.cohesion = micro["cohesion"].quantity_non_negative(D::force);
-  mat.pore_friction = micro["pore_friction"].non_negative();
-  mat.contact_friction = micro["contact_friction"].non_negative();
-  if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
+  m.micro = read_micro(root["micro"], true);
 
   const Node at = root["calibrated_at"];
   at.allow_only({"thickness", "mean_diameter", "min_diameter", "max_diameter", "packing", "plane", "specimen", "seeds"});

@@ -68,6 +68,12 @@ struct CalibrationRecord {
   double strength_tolerance = 0.03, modulus_tolerance = 0.05;
 };
 
+class Node;
+// The micro-parameters block (material.yaml `micro:`, or a scenario's inline material). With
+// all_required, alpha, beta, cohesion and the frictions must be given (a calibration writes
+// them); without, they default to solver::Material's values.
+solver::Material read_micro(const Node& micro, bool all_required);
+
 // Reads a material.yaml; errors are mdem::InputError with file:line:column.
 MaterialFile load_material_file(const std::string& path);
 // Writes it atomically (temporary name, then rename).

@@ -159,25 +159,11 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
 
 // Inline micro-parameters (the keys of material.yaml's `micro:` block).
 MaterialFile read_inline_material(const Node& n, double thickness) {
-  n.allow_only({"density", "packing_fraction", "kn_contact", "ks_contact", "kn_pore", "ks_pore", "alpha", "beta",
-                "cohesion", "pore_friction", "contact_friction", "dashpot_ratio"});
   MaterialFile m;
   m.name = n.path();
   m.thickness = thickness;
   m.packing = "any";  // given for this structure: used as written
-  solver::Material& mat = m.micro;
-  mat.density = n["density"].quantity_positive(D::density);
-  if (auto v = n.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
-  mat.kn_pore = n["kn_pore"].quantity_positive(D::stiffness);
-  mat.ks_pore = n["ks_pore"].quantity_non_negative(D::stiffness);
-  mat.kn_contact = n["kn_contact"].quantity_positive(D::stiffness);
-  mat.ks_contact = n["ks_contact"].quantity_non_negative(D::stiffness);
-  if (auto v = n.optional("alpha")) mat.alpha = v->range(1.0, 2.0, false, false);
-  if (auto v = n.optional("beta")) mat.beta = v->range(1.0, 10.0, true, false);
-  if (auto v = n.optional("cohesion")) mat.cohesion = v->quantity_non_negative(D::force);
-  if (auto v = n.optional("pore_friction")) mat.pore_friction = v->non_negative();
-  if (auto v = n.optional("contact_friction")) mat.contact_friction = v->non_negative();
-  if (auto v = n.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
+  m.micro = read_micro(n, false);
   return m;
 }
 
