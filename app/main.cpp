@@ -83,7 +83,14 @@ int main(int argc, char** argv) {
   demo_cmd->add_option("--duration", demo.duration, "simulated time in seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // Bad command line: one line and status 2, like any other bad input.
+    std::cerr << "mdem: " << e.what() << " (mdem --help)\n";
+    return 2;
+  }
   try {
     if (*run_cmd) return mdem::app::run_command(run);
     if (*cal_cmd) return mdem::app::calibrate_command(cal);

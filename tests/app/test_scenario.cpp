@@ -140,3 +140,12 @@ TEST(Scenario, BadRecordsAreOneLineErrorsWithStatusTwo) {
   EXPECT_EQ(run_cli("run " + bad + " -o /tmp/mdem_bad_record.h5", &err), 2);
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
+
+TEST(Scenario, BadCommandLineIsOneLineWithStatusTwo) {
+  std::string err;
+  EXPECT_EQ(run_cli("run /nonexistent/scenario.yaml", &err), 2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("/nonexistent/scenario.yaml"), std::string::npos) << err;
+  EXPECT_EQ(run_cli("run --threads 0 " + std::string(MDEM_TEST_DATA) + "/block-inline.yaml", &err), 2);
+  EXPECT_EQ(run_cli("--help", &err), 0);
+}
