@@ -3,7 +3,10 @@
 #pragma once
 #include <hdf5.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <cstdint>
 #include <map>
 #include <numbers>
@@ -13,6 +16,15 @@
 #include <vector>
 
 namespace mdem::reports::test {
+
+// An empty folder of the test's own under the system's temporary folder.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path p = fs::temp_directory_path() / ("mdem_reports_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
 
 struct RunData {
   std::map<std::string, std::string> meta_strings{{"version", "0.1.0"},

@@ -17,13 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mdem_reports_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -62,7 +55,7 @@ class ScopedPath {
 };
 
 TEST(Report, EveryReferencedFileExists) {
-  const fs::path dir = temp_dir("report");
+  const fs::path dir = test::temp_dir("report");
   test::write_run((dir / "run.h5").string(), test::wall_run());
   const fs::path out = dir / "report";
   ScopedPath path((dir / "nothing_here").string());  // no ffmpeg: animation skipped with a note
@@ -82,7 +75,7 @@ TEST(Report, EveryReferencedFileExists) {
 }
 
 TEST(Report, ComparisonHasAColumnPerRun) {
-  const fs::path dir = temp_dir("compare");
+  const fs::path dir = test::temp_dir("compare");
   test::RunData a = test::wall_run(), b = test::wall_run(10, 6, 5, 60);
   b.meta_strings["scenario_name"] = "other <run>";
   test::write_run((dir / "a.h5").string(), a);
@@ -99,7 +92,7 @@ TEST(Report, ComparisonHasAColumnPerRun) {
 }
 
 TEST(Report, AnimationWithFfmpegOnPath) {
-  const fs::path dir = temp_dir("anim");
+  const fs::path dir = test::temp_dir("anim");
   const fs::path bin = dir / "bin";
   fs::create_directories(bin);
   // A stand-in ffmpeg: checks the frames exist and writes its last argument.
@@ -125,7 +118,7 @@ TEST(Report, AnimationWithFfmpegOnPath) {
 }
 
 TEST(Report, UserStageTimes) {
-  const fs::path dir = temp_dir("user_stages");
+  const fs::path dir = test::temp_dir("user_stages");
   test::write_run((dir / "run.h5").string(), test::wall_run(8, 5, 11, 10));
   const fs::path out = dir / "report";
   ReportOptions opt;
@@ -140,7 +133,7 @@ TEST(Report, UserStageTimes) {
 }
 
 TEST(Report, LabTestHasStressStrain) {
-  const fs::path dir = temp_dir("lab");
+  const fs::path dir = test::temp_dir("lab");
   test::RunData r = test::wall_run(8, 6, 3, 10);
   for (std::size_t k = 0; k < r.series_time.size(); ++k) {
     r.series["platen_displacement"][k] = 1e-4 * r.series_time[k];
@@ -156,7 +149,7 @@ TEST(Report, LabTestHasStressStrain) {
 }
 
 TEST(Report, BadInputIsOneLineNamingFileAndDataset) {
-  const fs::path dir = temp_dir("bad");
+  const fs::path dir = test::temp_dir("bad");
   test::RunData r = test::three_disc_run();
   r.omit = {"/frames/bond_state"};
   const std::string bad = (dir / "run.h5").string();
@@ -183,7 +176,7 @@ TEST(Report, BadInputIsOneLineNamingFileAndDataset) {
 }
 
 TEST(Report, ThreeDiscRunWithoutSeriesSkipsPlotsWithNotes) {
-  const fs::path dir = temp_dir("noseries");
+  const fs::path dir = test::temp_dir("noseries");
   test::write_run((dir / "run.h5").string(), test::three_disc_run());
   const fs::path out = dir / "report";
   ReportOptions opt;

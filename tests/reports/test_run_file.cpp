@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mdem_reports_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
 std::string error_of(const std::string& path) {
   try {
     RunFile f(path);
@@ -31,7 +24,7 @@ std::string error_of(const std::string& path) {
 }
 
 TEST(RunFile, ReadsTheContract) {
-  const fs::path dir = temp_dir("read");
+  const fs::path dir = test::temp_dir("read");
   const std::string path = (dir / "run.h5").string();
   test::RunData data = test::wall_run();
   test::write_run(path, data);
@@ -62,7 +55,7 @@ TEST(RunFile, ReadsTheContract) {
 }
 
 TEST(RunFile, MissingDatasetNamesFileAndDataset) {
-  const fs::path dir = temp_dir("missing");
+  const fs::path dir = test::temp_dir("missing");
   for (const std::string name : {"/frames/bond_state", "/particles/radius", "/bonds/i", "/cracks/cause",
                                  "/divisions/name", "/frames/position"}) {
     test::RunData data = test::three_disc_run();
@@ -76,7 +69,7 @@ TEST(RunFile, MissingDatasetNamesFileAndDataset) {
 }
 
 TEST(RunFile, NotHdf5AndNoSuchFile) {
-  const fs::path dir = temp_dir("nothdf5");
+  const fs::path dir = test::temp_dir("nothdf5");
   const std::string path = (dir / "x.h5").string();
   std::ofstream(path) << "this is not HDF5\n";
   EXPECT_EQ(error_of(path), path + ": not an HDF5 file");
@@ -85,7 +78,7 @@ TEST(RunFile, NotHdf5AndNoSuchFile) {
 }
 
 TEST(RunFile, WrongShapeIsOneLine) {
-  const fs::path dir = temp_dir("shape");
+  const fs::path dir = test::temp_dir("shape");
   test::RunData data = test::three_disc_run();
   data.division = {0, 0};  // [2] for 3 discs
   const std::string path = (dir / "run.h5").string();
@@ -95,7 +88,7 @@ TEST(RunFile, WrongShapeIsOneLine) {
 
 TEST(RunFile, FrameCountIsTheCompleteFrames) {
   // A writer stopped between appends: positions hold one frame more than /frames/time.
-  const fs::path dir = temp_dir("partial");
+  const fs::path dir = test::temp_dir("partial");
   test::RunData data = test::three_disc_run();
   data.position.push_back(data.position.back());
   data.bond_state.push_back(data.bond_state.back());
@@ -109,7 +102,7 @@ TEST(RunFile, FrameCountIsTheCompleteFrames) {
 }
 
 TEST(RunFile, OptionalDatasetsMayBeAbsent) {
-  const fs::path dir = temp_dir("optional");
+  const fs::path dir = test::temp_dir("optional");
   test::RunData data = test::three_disc_run();
   data.omit = {"/particles/support", "/particles/mass", "/bonds/rest_length", "/meta"};
   data.velocity.clear();

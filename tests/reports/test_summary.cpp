@@ -17,13 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mdem_reports_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -142,7 +135,7 @@ void expect_matches(const test::FlatJson& got, const Expected& want) {
 }
 
 TEST(Summary, EveryNumberMatchesTheRunFile) {
-  const fs::path dir = temp_dir("summary");
+  const fs::path dir = test::temp_dir("summary");
   const test::RunData data = test::wall_run(12, 8, 11, 40);
   const std::string run = (dir / "run.h5").string();
   test::write_run(run, data);
@@ -157,7 +150,7 @@ TEST(Summary, EveryNumberMatchesTheRunFile) {
 }
 
 TEST(Summary, SeveralRunsGoUnderRuns) {
-  const fs::path dir = temp_dir("summary_runs");
+  const fs::path dir = test::temp_dir("summary_runs");
   test::RunData a = test::wall_run(12, 8, 11, 40);
   test::RunData b = test::wall_run(10, 7, 6, 90);
   b.meta_strings["scenario_name"] = "second \"quoted\" run\\with\ttab";
@@ -181,7 +174,7 @@ TEST(Summary, SeveralRunsGoUnderRuns) {
 }
 
 TEST(Summary, NoTopDisplacementGivesNullDrift) {
-  const fs::path dir = temp_dir("summary_null");
+  const fs::path dir = test::temp_dir("summary_null");
   test::RunData data = test::wall_run(8, 5, 3, 5);
   data.series.erase("top_displacement");
   data.series.erase("base_shear");

@@ -41,6 +41,19 @@ inline H5Dataset read_dataset(const std::string& file, const std::string& path) 
 
 namespace mdem::fixtures {
 
+// Every dataset docs/output.md lists, for the shape and byte-for-byte comparisons.
+inline const std::vector<std::string> kContractDatasets = {
+    "/divisions/name", "/supports/name", "/particles/radius", "/particles/mass", "/particles/division",
+    "/particles/support", "/particles/initial_position", "/bonds/i", "/bonds/j", "/bonds/rest_length",
+    "/bonds/division", "/bonds/connectivity", "/frames/time", "/frames/position", "/frames/velocity",
+    "/frames/rotation", "/frames/bond_state", "/frames/bond_normal_force", "/frames/contact_offset",
+    "/frames/contact_i", "/frames/contact_j", "/frames/contact_normal_force", "/series/time",
+    "/series/ground_acceleration", "/series/ground_displacement", "/series/base_shear",
+    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/cracks_tension",
+    "/series/cracks_shear", "/series/platen_force", "/series/platen_displacement", "/series/lateral_strain",
+    "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
+    "/cracks/cause", "/cracks/x", "/cracks/z"};
+
 inline double read_attr_double(const std::string& file, const std::string& object, const std::string& name) {
   double v = 0.0;
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);

@@ -52,20 +52,9 @@ solver::RunOutcome run_part(const std::string& path, bool resume, int64_t stop_a
   return solver::run(sim, opt);
 }
 
-const std::vector<std::string> kDatasets = {
-    "/divisions/name", "/supports/name", "/particles/radius", "/particles/mass", "/particles/division",
-    "/particles/support", "/particles/initial_position", "/bonds/i", "/bonds/j", "/bonds/rest_length",
-    "/bonds/division", "/bonds/connectivity", "/frames/time", "/frames/position", "/frames/velocity",
-    "/frames/rotation", "/frames/bond_state", "/frames/bond_normal_force", "/frames/contact_offset",
-    "/frames/contact_i", "/frames/contact_j", "/frames/contact_normal_force", "/series/time",
-    "/series/ground_acceleration", "/series/ground_displacement", "/series/base_shear",
-    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/cracks_tension",
-    "/series/cracks_shear", "/series/platen_force", "/series/platen_displacement", "/series/lateral_strain",
-    "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
-    "/cracks/cause", "/cracks/x", "/cracks/z"};
 
 void expect_same_datasets(const std::string& a, const std::string& b) {
-  for (const auto& name : kDatasets) {
+  for (const auto& name : fixtures::kContractDatasets) {
     const auto x = fixtures::read_dataset(a, name), y = fixtures::read_dataset(b, name);
     ASSERT_TRUE(x.exists && y.exists) << name;
     EXPECT_EQ(x.dims, y.dims) << name;

@@ -29,17 +29,6 @@ std::string run_to(const std::string& name, int threads) {
   return path;
 }
 
-const std::vector<std::string> kDatasets = {
-    "/divisions/name", "/supports/name", "/particles/radius", "/particles/mass", "/particles/division",
-    "/particles/support", "/particles/initial_position", "/bonds/i", "/bonds/j", "/bonds/rest_length",
-    "/bonds/division", "/bonds/connectivity", "/frames/time", "/frames/position", "/frames/velocity",
-    "/frames/rotation", "/frames/bond_state", "/frames/bond_normal_force", "/frames/contact_offset",
-    "/frames/contact_i", "/frames/contact_j", "/frames/contact_normal_force", "/series/time",
-    "/series/ground_acceleration", "/series/ground_displacement", "/series/base_shear",
-    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/cracks_tension",
-    "/series/cracks_shear", "/series/platen_force", "/series/platen_displacement", "/series/lateral_strain",
-    "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
-    "/cracks/cause", "/cracks/x", "/cracks/z"};
 
 }  // namespace
 
@@ -62,7 +51,7 @@ TEST(RunFile, HoldsEveryContractDatasetWithItsShape) {
   EXPECT_EQ(f, rows(5e-5));
   EXPECT_EQ(s, rows(1e-5));
   EXPECT_GT(k, 0u) << "the block should crack under this compression";
-  for (const auto& name : kDatasets) EXPECT_TRUE(fixtures::read_dataset(path, name).exists) << name;
+  for (const auto& name : fixtures::kContractDatasets) EXPECT_TRUE(fixtures::read_dataset(path, name).exists) << name;
   using V = std::vector<hsize_t>;
   EXPECT_EQ(fixtures::read_dataset(path, "/particles/initial_position").dims, (V{n, 2}));
   EXPECT_EQ(fixtures::read_dataset(path, "/frames/position").dims, (V{f, n, 2}));
@@ -113,7 +102,7 @@ TEST(RunFile, SameResultForOneAndTwoThreads) {
   const std::string one = run_to("mdem_threads1.h5", 1);
   const std::string two = run_to("mdem_threads2.h5", 2);
   int compared = 0;
-  for (const auto& name : kDatasets) {
+  for (const auto& name : fixtures::kContractDatasets) {
     const auto a = fixtures::read_dataset(one, name);
     const auto b = fixtures::read_dataset(two, name);
     ASSERT_TRUE(a.exists && b.exists) << name;
