@@ -370,13 +370,20 @@ Assembly make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   return Builder(plan, seed).build();
 }
 
+// Checks shared by the two frame templates; returns the largest disc diameter.
+static double check_frame_members(const PackingSpec& packing, double column_width, double beam_depth, double span,
+                                  double height) {
+  packing.validate("structure.packing");
+  const double d = packing.largest();
+  check_fits(d, column_width, "structure.column_width");
+  check_fits(d, beam_depth, "structure.beam_depth");
+  require_positive(span, "structure.span");
+  require_positive(height, "structure.height");
+  return d;
+}
+
 Assembly make_frame(const FrameSpec& spec, uint64_t seed) {
-  spec.packing.validate("structure.packing");
-  const double d = spec.packing.largest();
-  check_fits(d, spec.column_width, "structure.column_width");
-  check_fits(d, spec.beam_depth, "structure.beam_depth");
-  require_positive(spec.span, "structure.span");
-  require_positive(spec.height, "structure.height");
+  const double d = check_frame_members(spec.packing, spec.column_width, spec.beam_depth, spec.span, spec.height);
   if (!(spec.span > 2.0 * spec.column_width))
     throw InputError("structure.span: expected more than two column widths (" + num(2.0 * spec.column_width) + " m), got " + num(spec.span));
   if (!(spec.height > spec.beam_depth))
@@ -423,12 +430,7 @@ Assembly make_wall(const WallSpec& spec, uint64_t seed) {
 }
 
 Assembly make_framed_wall(const FramedWallSpec& spec, uint64_t seed) {
-  spec.packing.validate("structure.packing");
-  const double d = spec.packing.largest();
-  check_fits(d, spec.column_width, "structure.column_width");
-  check_fits(d, spec.beam_depth, "structure.beam_depth");
-  require_positive(spec.span, "structure.span");
-  require_positive(spec.height, "structure.height");
+  const double d = check_frame_members(spec.packing, spec.column_width, spec.beam_depth, spec.span, spec.height);
   if (!(spec.span - 2.0 * spec.column_width >= d))
     throw InputError("structure.span: expected room for the wall between the columns, got " + num(spec.span));
   if (!(spec.height - spec.beam_depth >= d))
