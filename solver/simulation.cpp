@@ -208,11 +208,14 @@ void Simulation::Impl::compute_forces() {
   int64_t touching = 0;
   const int64_t broken_before = break_count.load(std::memory_order_relaxed);
 
+  // Dynamic schedules: every pair writes only its own result and every disc sums its own
+  // pairs in a fixed order, so who computes what cannot change a bit, and a core that runs
+  // slower (measured 40% on the 2-core VM, docs/performance.md) takes fewer chunks.
 #pragma omp parallel num_threads(threads)
   {
     // Pore-springs (eq. 3–7): normal + tangential, rotation included. Contacts do not read
     // bond results, so threads go on to them without waiting (nowait).
-#pragma omp for schedule(static) nowait
+#pragma omp for schedule(dynamic, 2048) nowait
     for (int64_t q = 0; q < m; ++q) {
       const Kinematics& ki = K[b.i[q]];
       const Kinematics& kj = K[b.j[q]];
@@ -248,7 +251,7 @@ void Simulation::Impl::compute_forces() {
     }
 
     // Element springs while discs overlap, Coulomb slip, dashpots.
-#pragma omp for schedule(static) reduction(+ : touching)
+#pragma omp for schedule(dynamic, 2048) reduction(+ : touching)
     for (int64_t q = 0; q < nc; ++q) {
       const Kinematics& ki = K[c.i[q]];
       const Kinematics& kj = K[c.j[q]];
@@ -289,7 +292,7 @@ void Simulation::Impl::compute_forces() {
     const bool body = model.loads.ground.apply == MotionApply::body;
     const double ax = body ? -ground_acc_x(time) : 0.0;
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1024)
     for (int64_t k = 0; k < n; ++k) {
       // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
       double fx = 0.0, fz = 0.0, fs = 0.0;
@@ -375,7 +378,7 @@ bool Simulation::step() {
   int moved_far = 0;
 
   // Half kick and drift of the free discs (velocity Verlet = central difference, eq. 1–2).
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(max : moved_far)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : moved_far)
   for (int64_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
     d.vx[k] += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * d.vx[k]);
@@ -406,7 +409,7 @@ bool Simulation::step() {
   // Second half kick: damping taken semi-implicitly so it never overshoots.
   const double shrink = 1.0 / (1.0 + 0.5 * h * c);
   double worst = 0.0;
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(max : worst)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : worst)
   for (int64_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
     d.vx[k] = (d.vx[k] + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
