@@ -5,7 +5,7 @@
 // change when the next rebuild happens), crack log and counters, plus the run loop's cadence and
 // watchdog accounts. What setup() derives from the model (masses, pair table, bonds, Δt,
 // reference discs, bounds) is rebuilt from the scenario and checked against a fingerprint
-// instead of being stored, so a checkpoint costs ~150 bytes per disc + ~35 per bond + ~45 per
+// instead of being stored, so a checkpoint costs ~150 bytes per disc + ~9 per bond + ~45 per
 // Verlet pair. A FNV-1a checksum over all of it turns any damage into a clear refusal.
 #include "solver/checkpoint.hpp"
 
@@ -30,10 +30,11 @@ struct CheckpointAccess {
 
 namespace {
 
-constexpr int64_t kFormat = 1;
+constexpr int64_t kFormat = 2;  // 2: one Verlet list with the bonds in it (no bond_force)
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 static_assert(sizeof(PairForce) == 3 * sizeof(double) && std::is_trivially_copyable_v<PairForce>);
+
 
 // FNV-1a, 64 bit: simple, no dependency, and any changed byte changes it.
 struct Hasher {
@@ -87,7 +88,7 @@ struct Scalars {
 // Arrays of the checkpoint, one dataset each under /checkpoint, hashed in this order.
 struct Arrays {
   std::vector<double> x, z, phi, vx, vz, omega, fx, fz, moment, x_ref, z_ref, packed;
-  std::vector<double> bond_shear, bond_force;
+  std::vector<double> bond_shear;
   std::vector<uint8_t> bond_state;
   std::vector<int32_t> contact_i, contact_j;
   std::vector<double> contact_shear, contact_force;
@@ -102,7 +103,7 @@ struct Arrays {
   void visit(F&& f) {
     f("x", x); f("z", z); f("phi", phi); f("vx", vx); f("vz", vz); f("omega", omega); f("fx", fx); f("fz", fz);
     f("moment", moment); f("x_ref", x_ref); f("z_ref", z_ref); f("packed", packed);
-    f("bond_shear_force", bond_shear); f("bond_force", bond_force); f("bond_state", bond_state);
+    f("bond_shear_force", bond_shear); f("bond_state", bond_state);
     f("contact_i", contact_i); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
     f("contact_force", contact_force); f("contact_params", contact_params); f("contact_touching", contact_touching);
     f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond);
@@ -157,7 +158,7 @@ Loaded load(const h5::File& f) {
                   &L.a.z_ref})
     ok = ok && v->size() == n;
   ok = ok && L.a.packed.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
-       L.a.bond_force.size() == 3 * m && L.a.contact_i.size() == c && L.a.contact_j.size() == c &&
+       L.a.contact_i.size() == c && L.a.contact_j.size() == c &&
        L.a.contact_shear.size() == c && L.a.contact_force.size() == 3 * c && L.a.contact_params.size() == c &&
        L.a.contact_touching.size() == c && L.a.crack_time.size() == k && L.a.crack_x.size() == k &&
        L.a.crack_z.size() == k && L.a.crack_bond.size() == k && L.a.crack_cause.size() == k &&
@@ -236,7 +237,7 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.x = d.x; a.z = d.z; a.phi = d.phi; a.vx = d.vx; a.vz = d.vz; a.omega = d.omega;
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.packed = flatten<double>(d.packed);
-  a.bond_shear = im.b.shear_force; a.bond_state = im.b.state; a.bond_force = flatten<double>(im.b.force);
+  a.bond_shear = im.b.shear_force; a.bond_state = im.b.state;
   a.contact_i = im.c.i; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
   a.contact_force = flatten<double>(im.c.force); a.contact_params = im.c.params; a.contact_touching = im.c.touching;
   for (const CrackEvent& e : im.cracks) {
@@ -282,11 +283,16 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   d.x_ref = std::move(a.x_ref); d.z_ref = std::move(a.z_ref);
   d.packed = unflatten<Kinematics>(a.packed);
   im.b.shear_force = std::move(a.bond_shear); im.b.state = std::move(a.bond_state);
-  im.b.force = unflatten<PairForce>(a.bond_force);
   im.c.i = std::move(a.contact_i); im.c.j = std::move(a.contact_j); im.c.shear_force = std::move(a.contact_shear);
   im.c.force = unflatten<PairForce>(a.contact_force); im.c.params = std::move(a.contact_params);
   im.c.touching = std::move(a.contact_touching);
-  build_incidence(d.size(), im.c.i, im.c.j, im.contact_inc);
+  // Each bond's pair in the list, found by (i, j): both lists are sorted.
+  im.c.bond.assign(im.c.size(), -1);
+  std::size_t q = 0;
+  for (std::size_t p = 0; p < im.c.size() && q < im.b.size(); ++p)
+    if (im.c.i[p] == im.b.i[q] && im.c.j[p] == im.b.j[q]) im.c.bond[p] = static_cast<int32_t>(q++);
+  if (q != im.b.size()) throw std::runtime_error("damaged checkpoint: a bond is missing from the Verlet list");
+  build_incidence(d.size(), im.c.i, im.c.j, im.pair_inc);
   im.cracks.clear();
   for (std::size_t k = 0; k < a.crack_time.size(); ++k)
     im.cracks.push_back({a.crack_time[k], a.crack_bond[k], a.crack_cause[k], a.crack_x[k], a.crack_z[k]});

@@ -1,7 +1,8 @@
 // The MDEM step (paper Fig. 3), written out:
 //   half kick → drift (supports follow their prescribed motion) → neighbour update if a disc
-//   moved more than half the skin → pore-spring forces (per bond) → contact forces (per pair)
-//   → gather per disc in a fixed order + gravity + body load → half kick → watchdog → crack log.
+//   moved more than half the skin → forces per Verlet pair (its pore-spring and its element
+//   spring in one pass) → gather per disc in a fixed order + gravity + body load → half kick
+//   → watchdog → crack log.
 // Per-pair results are gathered per disc over a sorted incidence list, so the sums are
 // bit-identical for any thread count. The step allocates nothing (buffers are sized at
 // set-up; the Verlet list grows its capacity only if the packing gets denser).
@@ -135,11 +136,14 @@ void Simulation::Impl::create_bonds() {
   const std::size_t m = b.i.size();
   b.shear_force.assign(m, 0.0);
   b.state.assign(m, static_cast<uint8_t>(BondState::intact));
-  b.force.assign(m, PairForce{0.0, 0.0, 0.0});
-  build_incidence(d.size(), b.i, b.j, bond_inc);
+  for (auto* v : {&b.i, &b.j}) v->shrink_to_fit();
+  b.rest_length.shrink_to_fit();
+  b.params.shrink_to_fit();
 }
 
-// New Verlet list; tangential history carried over by (i, j) with a merge of two sorted lists.
+// New Verlet list: the pairs within reach now, merged with the bonds (both sorted by (i, j)),
+// so that every pore-spring keeps its pair even after its discs have moved apart. The
+// element springs' tangential history is carried over by (i, j) from the old list.
 void Simulation::Impl::rebuild_contacts() {
   grid.pairs_within(d, 1.0, skin, new_i, new_j);
   // Two discs of one support group move as one and never need a contact.
@@ -149,20 +153,32 @@ void Simulation::Impl::rebuild_contacts() {
     new_i[w] = new_i[p]; new_j[w] = new_j[p]; ++w;
   }
   new_i.resize(w); new_j.resize(w);
-  new_shear.assign(w, 0.0);
-  std::size_t o = 0;
-  for (std::size_t p = 0; p < w; ++p) {
-    while (o < c.i.size() && (c.i[o] < new_i[p] || (c.i[o] == new_i[p] && c.j[o] < new_j[p]))) ++o;
-    if (o < c.i.size() && c.i[o] == new_i[p] && c.j[o] == new_j[p]) new_shear[p] = c.shear_force[o];
+  // Union with the bonds into c's arrays; the old list is read from the scratch it is swapped into.
+  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, new_shear);
+  c.i.clear(); c.j.clear(); c.bond.clear(); c.shear_force.clear();
+  auto before = [](int32_t ai, int32_t aj, int32_t bi, int32_t bj) { return ai < bi || (ai == bi && aj < bj); };
+  const auto nb = static_cast<int32_t>(b.size());
+  std::size_t p = 0, o = 0;
+  int32_t q = 0;
+  while (p < w || q < nb) {
+    int32_t i, j, bond = -1;
+    if (q < nb && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
+      i = b.i[q]; j = b.j[q]; bond = q++;
+      if (p < w && new_i[p] == i && new_j[p] == j) ++p;  // within reach as well: one pair
+    } else {
+      i = new_i[p]; j = new_j[p]; ++p;
+    }
+    while (o < old_i.size() && before(old_i[o], old_j[o], i, j)) ++o;
+    const bool kept = o < old_i.size() && old_i[o] == i && old_j[o] == j;
+    c.i.push_back(i); c.j.push_back(j); c.bond.push_back(bond);
+    c.shear_force.push_back(kept ? new_shear[o] : 0.0);
   }
-  std::swap(c.i, new_i);
-  std::swap(c.j, new_j);
-  std::swap(c.shear_force, new_shear);
-  c.params.resize(w);
-  for (std::size_t p = 0; p < w; ++p) c.params[p] = table.index(d.division[c.i[p]], d.division[c.j[p]]);
-  c.force.resize(w);
-  c.touching.resize(w);
-  build_incidence(d.size(), c.i, c.j, contact_inc);
+  const std::size_t np = c.i.size();
+  c.params.resize(np);
+  for (std::size_t k = 0; k < np; ++k) c.params[k] = table.index(d.division[c.i[k]], d.division[c.j[k]]);
+  c.force.resize(np);
+  c.touching.resize(np);
+  build_incidence(d.size(), c.i, c.j, pair_inc);
   for (std::size_t k = 0; k < d.size(); ++k) { d.x_ref[k] = d.x[k]; d.z_ref[k] = d.z[k]; }
   ++rebuilds;
 }
@@ -198,12 +214,11 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
 void Simulation::Impl::compute_forces() {
   const double h = dt;
   const int64_t m = static_cast<int64_t>(b.size());
-  const int64_t nc = static_cast<int64_t>(c.size());
+  const int64_t np = static_cast<int64_t>(c.size());
   const int64_t n = static_cast<int64_t>(d.size());
   const Kinematics* K = d.packed.data();
   const double* MS = d.mass.data();
-  PairForce* BF = b.force.data();
-  PairForce* CF = c.force.data();
+  PairForce* F = c.force.data();
   const PairParams* P = table.rows.data();
   int64_t touching = 0;
   const int64_t broken_before = break_count.load(std::memory_order_relaxed);
@@ -213,57 +228,22 @@ void Simulation::Impl::compute_forces() {
   // slower (measured 40% on the 2-core VM, docs/performance.md) takes fewer chunks.
 #pragma omp parallel num_threads(threads)
   {
-    // Pore-springs (eq. 3–7): normal + tangential, rotation included. Contacts do not read
-    // bond results, so threads go on to them without waiting (nowait).
-#pragma omp for schedule(dynamic, 2048) nowait
-    for (int64_t q = 0; q < m; ++q) {
-      const Kinematics& ki = K[b.i[q]];
-      const Kinematics& kj = K[b.j[q]];
-      const PairParams& p = P[b.params[q]];
-      const auto state = static_cast<BondState>(b.state[q]);
-      const double dx = kj.x - ki.x, dz = kj.z - ki.z;
-      const double dist = std::sqrt(dx * dx + dz * dz);
-      const double inv = 1.0 / dist;
-      const double nx = dx * inv, nz = dz * inv;
-      const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
-      const double vn = rvx * nx + rvz * nz;
-      const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
-      const laws::PoreSpringResult r =
-          laws::pore_spring(p, dist, b.rest_length[q], b.shear_force[q], p.ks_pore * vt * h, state);
-      double fn = r.normal, fs = r.shear;
-      if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || fn != 0.0)) {
-        const double mi = MS[b.i[q]], mj = MS[b.j[q]];
-        const double mred = mi * mj / (mi + mj);
-        fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
-        fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
-        if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
-          const double limit = p.pore_friction * (-r.normal);
-          if (std::abs(fs) > limit) fs = std::copysign(limit, fs);
-        }
-      }
-      b.shear_force[q] = r.shear;
-      if (r.state != state) {
-        b.state[q] = static_cast<uint8_t>(r.state);
-        const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
-        break_buffer[static_cast<std::size_t>(slot)] = static_cast<int32_t>(q);
-      }
-      BF[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
-    }
-
-    // Element springs while discs overlap, Coulomb slip, dashpots.
+    // Each Verlet pair: its pore-spring (eq. 3–7, rotation included) if it has one, and its
+    // element spring while the discs overlap (Coulomb slip), with their dashpots.
 #pragma omp for schedule(dynamic, 2048) reduction(+ : touching)
-    for (int64_t q = 0; q < nc; ++q) {
+    for (int64_t q = 0; q < np; ++q) {
       const Kinematics& ki = K[c.i[q]];
       const Kinematics& kj = K[c.j[q]];
+      const int32_t bond = c.bond[q];
       const double dx = kj.x - ki.x, dz = kj.z - ki.z;
       const double dist2 = dx * dx + dz * dz;
       const double reach = ki.radius + kj.radius;
-      if (dist2 >= reach * reach) {
+      const bool overlap = dist2 < reach * reach;
+      if (bond < 0 && !overlap) {
         c.shear_force[q] = 0.0; c.touching[q] = 0;
-        CF[q] = {0.0, 0.0, 0.0};
+        F[q] = {0.0, 0.0, 0.0};
         continue;
       }
-      ++touching;
       const PairParams& p = P[c.params[q]];
       const double dist = std::sqrt(dist2);
       const double inv = 1.0 / dist;
@@ -271,20 +251,47 @@ void Simulation::Impl::compute_forces() {
       const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
       const double vn = rvx * nx + rvz * nz;
       const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
-      const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
-      double fn = -r.compression, fs = r.shear;
-      if (p.dashpot_ratio > 0.0) {
-        const double mi = MS[c.i[q]], mj = MS[c.j[q]];
-        const double mred = mi * mj / (mi + mj);
-        fn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
-        fs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
-        // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
-        const double limit = p.contact_friction * r.compression;
-        if (std::abs(fs) > limit) fs = std::copysign(limit, fs);
+      const double mred = p.dashpot_ratio > 0.0 ? MS[c.i[q]] * MS[c.j[q]] / (MS[c.i[q]] + MS[c.j[q]]) : 0.0;
+      double fn = 0.0, fs = 0.0;
+      if (bond >= 0) {
+        const auto state = static_cast<BondState>(b.state[bond]);
+        const laws::PoreSpringResult r =
+            laws::pore_spring(p, dist, b.rest_length[bond], b.shear_force[bond], p.ks_pore * vt * h, state);
+        double bn = r.normal, bs = r.shear;
+        if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || bn != 0.0)) {
+          bn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
+          bs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
+          if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
+            const double limit = p.pore_friction * (-r.normal);
+            if (std::abs(bs) > limit) bs = std::copysign(limit, bs);
+          }
+        }
+        b.shear_force[bond] = r.shear;
+        if (r.state != state) {
+          b.state[bond] = static_cast<uint8_t>(r.state);
+          const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
+          break_buffer[static_cast<std::size_t>(slot)] = bond;
+        }
+        fn = bn; fs = bs;
       }
-      c.shear_force[q] = r.shear;
-      c.touching[q] = 1;
-      CF[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
+      if (overlap) {
+        ++touching;
+        const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
+        double cn = -r.compression, cs = r.shear;
+        if (p.dashpot_ratio > 0.0) {
+          cn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
+          cs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
+          // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
+          const double limit = p.contact_friction * r.compression;
+          if (std::abs(cs) > limit) cs = std::copysign(limit, cs);
+        }
+        c.shear_force[q] = r.shear;
+        c.touching[q] = 1;
+        fn += cn; fs += cs;
+      } else {
+        c.shear_force[q] = 0.0; c.touching[q] = 0;
+      }
+      F[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
     }
 
     // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
@@ -296,15 +303,9 @@ void Simulation::Impl::compute_forces() {
     for (int64_t k = 0; k < n; ++k) {
       // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
       double fx = 0.0, fz = 0.0, fs = 0.0;
-      for (int64_t e = bond_inc.offset[k]; e < bond_inc.offset[k + 1]; ++e) {
-        const int32_t code = bond_inc.entry[e];
-        const PairForce& f = BF[code >> 1];
-        const double sign = (code & 1) ? -1.0 : 1.0;
-        fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
-      }
-      for (int64_t e = contact_inc.offset[k]; e < contact_inc.offset[k + 1]; ++e) {
-        const int32_t code = contact_inc.entry[e];
-        const PairForce& f = CF[code >> 1];
+      for (int64_t e = pair_inc.offset[k]; e < pair_inc.offset[k + 1]; ++e) {
+        const int32_t code = pair_inc.entry[e];
+        const PairForce& f = F[code >> 1];
         const double sign = (code & 1) ? -1.0 : 1.0;
         fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
       }
@@ -315,7 +316,7 @@ void Simulation::Impl::compute_forces() {
       d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = K[k].radius * fs;
     }
   }
-  interactions += static_cast<double>(m + touching);
+  interactions += static_cast<double>(m + touching);  // pore-springs + element springs
 
   // Crack log: bonds that changed state this step, sorted so the order is thread-independent.
   const int64_t broken_after = break_count.load(std::memory_order_relaxed);

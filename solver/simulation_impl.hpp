@@ -18,7 +18,7 @@ struct Simulation::Impl {
   Contacts c;
   PairTable table;
   CellGrid grid;
-  Incidence bond_inc, contact_inc;
+  Incidence pair_inc;  // per disc, its Verlet pairs (bonds included)
   TimeStepChoice dt_choice;
   double dt = 0.0, time = 0.0, skin = 0.0;
   int64_t steps = 0, rebuilds = 0;
@@ -36,7 +36,7 @@ struct Simulation::Impl {
   double width0 = 1.0;
   double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
   // Scratch for neighbour rebuilds (kept to avoid reallocation).
-  std::vector<int32_t> new_i, new_j;
+  std::vector<int32_t> new_i, new_j, old_i, old_j;
   std::vector<double> new_shear;
 
   void setup();
@@ -51,7 +51,7 @@ struct Simulation::Impl {
   double step_fraction(int64_t k) const {
     if (!std::isfinite(d.x[k]) || !std::isfinite(d.z[k]) || !std::isfinite(d.vx[k]) || !std::isfinite(d.vz[k]))
       return 1e300;
-    const bool connected = bond_inc.offset[k + 1] > bond_inc.offset[k] || contact_inc.offset[k + 1] > contact_inc.offset[k];
+    const bool connected = pair_inc.offset[k + 1] > pair_inc.offset[k];
     if (!connected) return 0.0;
     return std::max(std::abs(d.vx[k]), std::abs(d.vz[k])) * dt / d.radius[k];
   }
