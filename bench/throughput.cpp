@@ -5,8 +5,9 @@
 // the named scenarios of scenarios/bench/ (`wall`: random-packed masonry wall under a sine,
 // ~2·10⁴ discs, cracking; `specimen`: a specimen compressed through failure).
 //   build/bench/mdem_bench_throughput [--cases lattice:10000,lattice:100000,wall,specimen]
-//                                  [--threads 1,2] [--steps 2000]
+//                                  [--threads 1,2] [--steps 2000] [--memory]
 // Each case runs in a fresh process when given alone, so the RSS column is that case's own.
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -70,18 +71,51 @@ solver::Model lattice_model(long n) {
   return model;
 }
 
+template <typename T>
+double bytes(const std::vector<T>& v) { return static_cast<double>(v.capacity() * sizeof(T)); }
+
+// --memory: where the bytes per disc go (stderr), from the public state and the heap in use.
+void print_memory(const solver::Simulation& sim) {
+  const double n = static_cast<double>(sim.discs().size());
+  const solver::Discs& d = sim.discs();
+  const solver::Bonds& b = sim.bonds();
+  const solver::Contacts& c = sim.contacts();
+  const solver::Assembly& a = sim.model().assembly;
+  const double discs = bytes(d.x) + bytes(d.z) + bytes(d.phi) + bytes(d.vx) + bytes(d.vz) + bytes(d.omega) +
+                       bytes(d.fx) + bytes(d.fz) + bytes(d.moment) + bytes(d.radius) + bytes(d.mass) +
+                       bytes(d.inv_mass) + bytes(d.inv_inertia) + bytes(d.packed) + bytes(d.x0) + bytes(d.z0) +
+                       bytes(d.x_ref) + bytes(d.z_ref) + bytes(d.division) + bytes(d.support);
+  const double bonds = bytes(b.i) + bytes(b.j) + bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state) +
+                       bytes(b.params);
+  const double pairs = bytes(c.i) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +
+                       bytes(c.force) + bytes(c.touching);
+  const double model = bytes(a.x) + bytes(a.z) + bytes(a.radius) + bytes(a.division) + bytes(a.support);
+  const struct mallinfo2 mi = mallinfo2();
+  const double heap = static_cast<double>(mi.uordblks + mi.hblkhd);
+  std::fprintf(stderr,
+               "memory per disc: discs %.0f B, bonds %.0f B (%.2f per disc), Verlet pairs %.0f B (%.2f per disc), "
+               "model geometry %.0f B, other heap in use %.0f B; heap in use %.0f B, peak RSS %.0f B\n",
+               discs / n, bonds / n, static_cast<double>(b.size()) / n, pairs / n, static_cast<double>(c.size()) / n,
+               model / n, (heap - discs - bonds - pairs - model) / n, heap / n, peak_rss_bytes() / n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   std::vector<std::string> cases{"lattice:10000", "lattice:100000"};
   std::vector<std::string> threads{"1", "2"};
   long steps = 2000;
-  for (int a = 1; a + 1 < argc; a += 2) {
-    if (!std::strcmp(argv[a], "--cases")) cases = split(argv[a + 1]);
-    else if (!std::strcmp(argv[a], "--threads")) threads = split(argv[a + 1]);
-    else if (!std::strcmp(argv[a], "--steps")) steps = std::stol(argv[a + 1]);
+  bool memory = false;
+  const char* usage = "usage: %s [--cases lattice:N,wall,specimen] [--threads 1,2] [--steps S] [--memory]\n";
+  for (int a = 1; a < argc; ++a) {
+    const bool has_value = a + 1 < argc;
+    if (!std::strcmp(argv[a], "--memory")) memory = true;
+    else if (has_value && !std::strcmp(argv[a], "--cases")) cases = split(argv[++a]);
+    else if (has_value && !std::strcmp(argv[a], "--threads")) threads = split(argv[++a]);
+    else if (has_value && !std::strcmp(argv[a], "--steps")) steps = std::stol(argv[++a]);
     else {
-      std::fprintf(stderr, "usage: %s [--cases lattice:N,wall,specimen] [--threads 1,2] [--steps S]\n", argv[0]);
+      std::fprintf(stderr, usage, argv[0]);
       return 2;
     }
   }
@@ -118,6 +152,7 @@ int main(int argc, char** argv) {
                   sim.bonds().size(), touching, th.c_str(), steps, secs * 1e9 / ps, secs * 1e9 / inter,
                   ps / secs / 1e6, inter / secs / 1e6, peak_rss_bytes() / discs);
       std::fflush(stdout);
+      if (memory) print_memory(sim);
     }
   }
   return 0;

@@ -226,7 +226,7 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   s.discs = static_cast<int64_t>(im.d.size()); s.bonds = static_cast<int64_t>(im.b.size());
   s.contacts = static_cast<int64_t>(im.c.size()); s.cracks = static_cast<int64_t>(im.cracks.size());
   s.divisions = static_cast<int64_t>(im.division_cracks.size());
-  s.fingerprint = static_cast<int64_t>(model_fingerprint(im.model));
+  s.fingerprint = static_cast<int64_t>(im.fingerprint);
   s.total_steps = loop.total_steps; s.frame_every = loop.frame_every; s.series_every = loop.series_every;
   s.time = im.time; s.interactions = im.interactions; s.dt = im.dt; s.step_loop_seconds = loop.step_loop_seconds;
   s.e_initial = loop.energy.initial; s.e_support = loop.energy.support_work; s.e_body = loop.energy.body_work;
@@ -262,7 +262,7 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   auto& im = CheckpointAccess::impl(sim);
   const Scalars& s = L.s;
   std::string differs;
-  if (static_cast<uint64_t>(s.fingerprint) != model_fingerprint(im.model)) differs = "the model";
+  if (static_cast<uint64_t>(s.fingerprint) != im.fingerprint) differs = "the model";
   else if (s.discs != static_cast<int64_t>(im.d.size()) || s.bonds != static_cast<int64_t>(im.b.size())) differs = "the element count";
   else if (std::memcmp(&s.dt, &im.dt, sizeof(double)) != 0) differs = "the time step";
   else if (s.divisions != static_cast<int64_t>(im.division_cracks.size())) differs = "the divisions";

@@ -45,8 +45,10 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
     for (std::size_t k = 0; k < n; ++k) cell_items_[static_cast<std::size_t>(scratch_[cell_of_[k]]++)] = static_cast<int32_t>(k);
   }
 
+  // Two passes over the same search, one to count and one to fill, so that the output is sized
+  // exactly: growth by doubling would leave up to half of it unused for the whole run.
   std::vector<int32_t>& found = scratch_;
-  for (std::size_t a = 0; a < n; ++a) {
+  auto neighbours_of = [&](std::size_t a) {
     const int c = cell_of_[a];
     const int cx = c % nx, cz = c / nx;
     found.clear();
@@ -66,6 +68,16 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
         }
       }
     }
+  };
+  std::size_t total = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    neighbours_of(a);
+    total += found.size();
+  }
+  out_i.reserve(total);
+  out_j.reserve(total);
+  for (std::size_t a = 0; a < n; ++a) {
+    neighbours_of(a);
     std::sort(found.begin(), found.end());
     for (int32_t b : found) {
       out_i.push_back(static_cast<int32_t>(a));

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/checkpoint.hpp"
 #include "solver/laws/contact_spring.hpp"
 #include "solver/laws/pore_spring.hpp"
 #include "solver/neighbours.hpp"
@@ -111,6 +112,16 @@ void Simulation::Impl::setup() {
 
   prescribe_supports(0.0, 0.0);
   compute_forces();
+
+  // The per-disc geometry now lives in d (x0, z0, radius, division, support); the model keeps
+  // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
+  fingerprint = model_fingerprint(model);
+  Assembly& geometry = model.assembly;
+  std::vector<double>().swap(geometry.x);
+  std::vector<double>().swap(geometry.z);
+  std::vector<double>().swap(geometry.radius);
+  std::vector<int32_t>().swap(geometry.division);
+  std::vector<int32_t>().swap(geometry.support);
 }
 
 // Eq. 3–5: a pore-spring between i and j of one division (or across a bonded joint)
@@ -120,25 +131,29 @@ void Simulation::Impl::create_bonds() {
   for (const PairParams& p : table.rows) alpha_max = std::max(alpha_max, p.alpha);
   std::vector<int32_t> pi, pj;
   grid.pairs_within(d, alpha_max, 0.0, pi, pj);
-  for (std::size_t p = 0; p < pi.size(); ++p) {
+  auto bonds_here = [&](std::size_t p) {
     const int32_t i = pi[p], j = pj[p];
-    if (d.support[i] != 0 && d.support[i] == d.support[j]) continue;  // moves as one: never strained
+    if (d.support[i] != 0 && d.support[i] == d.support[j]) return false;  // moves as one: never strained
     const PairParams& pp = table.at(d.division[i], d.division[j]);
-    if (!pp.bonded) continue;
+    if (!pp.bonded) return false;
     const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
-    const double dist = std::sqrt(dx * dx + dz * dz);
-    if (!((d.radius[i] + d.radius[j]) * pp.alpha > dist)) continue;
+    return (d.radius[i] + d.radius[j]) * pp.alpha > std::sqrt(dx * dx + dz * dz);
+  };
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < pi.size(); ++p) count += bonds_here(p);
+  b.i.reserve(count); b.j.reserve(count); b.rest_length.reserve(count); b.params.reserve(count);
+  for (std::size_t p = 0; p < pi.size(); ++p) {
+    if (!bonds_here(p)) continue;
+    const int32_t i = pi[p], j = pj[p];
+    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
     b.i.push_back(i);
     b.j.push_back(j);
-    b.rest_length.push_back(dist);
+    b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
     b.params.push_back(table.index(d.division[i], d.division[j]));
   }
   const std::size_t m = b.i.size();
   b.shear_force.assign(m, 0.0);
   b.state.assign(m, static_cast<uint8_t>(BondState::intact));
-  for (auto* v : {&b.i, &b.j}) v->shrink_to_fit();
-  b.rest_length.shrink_to_fit();
-  b.params.shrink_to_fit();
 }
 
 // New Verlet list: the pairs within reach now, merged with the bonds (both sorted by (i, j)),
@@ -153,14 +168,25 @@ void Simulation::Impl::rebuild_contacts() {
     new_i[w] = new_i[p]; new_j[w] = new_j[p]; ++w;
   }
   new_i.resize(w); new_j.resize(w);
-  // Union with the bonds into c's arrays; the old list is read from the scratch it is swapped into.
-  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, new_shear);
-  c.i.clear(); c.j.clear(); c.bond.clear(); c.shear_force.clear();
+  // Union with the bonds into c's arrays; the old list is read from the scratch it is swapped
+  // into. Counted first so that the arrays are sized exactly (no growth slack per pair).
   auto before = [](int32_t ai, int32_t aj, int32_t bi, int32_t bj) { return ai < bi || (ai == bi && aj < bj); };
   const auto nb = static_cast<int32_t>(b.size());
+  std::size_t np = 0;
+  for (std::size_t p = 0, q = 0; p < w || q < b.size(); ++np) {
+    if (q < b.size() && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
+      if (p < w && new_i[p] == b.i[q] && new_j[p] == b.j[q]) ++p;
+      ++q;
+    } else {
+      ++p;
+    }
+  }
+  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, new_shear);
+  for (auto* v : {&c.i, &c.j, &c.bond}) { v->reserve(np); v->resize(np); }
+  c.shear_force.reserve(np); c.shear_force.resize(np);
   std::size_t p = 0, o = 0;
   int32_t q = 0;
-  while (p < w || q < nb) {
+  for (std::size_t k = 0; k < np; ++k) {
     int32_t i, j, bond = -1;
     if (q < nb && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
       i = b.i[q]; j = b.j[q]; bond = q++;
@@ -170,14 +196,13 @@ void Simulation::Impl::rebuild_contacts() {
     }
     while (o < old_i.size() && before(old_i[o], old_j[o], i, j)) ++o;
     const bool kept = o < old_i.size() && old_i[o] == i && old_j[o] == j;
-    c.i.push_back(i); c.j.push_back(j); c.bond.push_back(bond);
-    c.shear_force.push_back(kept ? new_shear[o] : 0.0);
+    c.i[k] = i; c.j[k] = j; c.bond[k] = bond;
+    c.shear_force[k] = kept ? new_shear[o] : 0.0;
   }
-  const std::size_t np = c.i.size();
-  c.params.resize(np);
+  c.params.reserve(np); c.params.resize(np);
   for (std::size_t k = 0; k < np; ++k) c.params[k] = table.index(d.division[c.i[k]], d.division[c.j[k]]);
-  c.force.resize(np);
-  c.touching.resize(np);
+  c.force.reserve(np); c.force.resize(np);
+  c.touching.reserve(np); c.touching.resize(np);
   build_incidence(d.size(), c.i, c.j, pair_inc);
   for (std::size_t k = 0; k < d.size(); ++k) { d.x_ref[k] = d.x[k]; d.z_ref[k] = d.z[k]; }
   ++rebuilds;

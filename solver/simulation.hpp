@@ -52,6 +52,8 @@ class Simulation {
   int64_t steps() const;
   double dt() const;
   const TimeStepChoice& time_step() const;
+  // The model as given, except its per-disc geometry (assembly x, z, radius, division,
+  // support), which the simulation holds in discs() (x0, z0, radius, division, support).
   const Model& model() const;
   const Discs& discs() const;
   const Bonds& bonds() const;

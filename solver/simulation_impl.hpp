@@ -12,7 +12,8 @@
 namespace mdem::solver {
 
 struct Simulation::Impl {
-  Model model;
+  Model model;  // as given, but for the per-disc geometry, which setup() moves into d
+  uint64_t fingerprint = 0;  // of the model as given (model_fingerprint), for checkpoints
   Discs d;
   Bonds b;
   Contacts c;
