@@ -160,12 +160,14 @@ LabResult run_lab_test(const LabSpecimen& lab, const solver::Material& material,
     if (f > 0.2 && f < 0.3) gauge_lo.push_back(static_cast<int32_t>(k));
     if (f > 0.7 && f < 0.8) gauge_hi.push_back(static_cast<int32_t>(k));
   }
-  auto mean_z = [&](const std::vector<int32_t>& ids, const std::vector<double>& z) {
+  auto mean_z = [&](const std::vector<int32_t>& ids, auto z_of) {
     double sum = 0.0;
-    for (int32_t k : ids) sum += z[static_cast<std::size_t>(k)];
+    for (int32_t k : ids) sum += z_of(static_cast<std::size_t>(k));
     return ids.empty() ? 0.0 : sum / static_cast<double>(ids.size());
   };
-  const double gauge_length = mean_z(gauge_hi, specimen.z) - mean_z(gauge_lo, specimen.z);
+  auto z0 = [&](std::size_t k) { return specimen.z[k]; };
+  auto z_now = [&](std::size_t k) { return sim.discs().kin[k].z; };
+  const double gauge_length = mean_z(gauge_hi, z0) - mean_z(gauge_lo, z0);
 
   double peak = 0.0, peak_strain = 0.0;
   auto record = [&]() {
@@ -174,8 +176,7 @@ LabResult run_lab_test(const LabSpecimen& lab, const solver::Material& material,
     const double stress = sign * o.platen_force / area;
     r.curve.time.push_back(o.time);
     r.curve.strain.push_back(strain);
-    const std::vector<double>& z = sim.discs().z;
-    const double now = mean_z(gauge_hi, z) - mean_z(gauge_lo, z);
+    const double now = mean_z(gauge_hi, z_now) - mean_z(gauge_lo, z_now);
     r.curve.gauge_strain.push_back(gauge_length > 0.0 ? sign * (gauge_length - now) / gauge_length : strain);
     r.curve.stress.push_back(stress);
     r.curve.lateral_strain.push_back(o.lateral_strain);

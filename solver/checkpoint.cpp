@@ -87,7 +87,8 @@ struct Scalars {
 
 // Arrays of the checkpoint, one dataset each under /checkpoint, hashed in this order.
 struct Arrays {
-  std::vector<double> x, z, phi, vx, vz, omega, fx, fz, moment, x_ref, z_ref, packed;
+  std::vector<double> kin, phi, fx, fz, moment;  // kin: x, z, vx, vz, omega, radius per disc
+  std::vector<float> x_ref, z_ref;
   std::vector<double> bond_shear;
   std::vector<uint8_t> bond_state;
   std::vector<int32_t> contact_i, contact_j;
@@ -101,8 +102,8 @@ struct Arrays {
 
   template <typename F>
   void visit(F&& f) {
-    f("x", x); f("z", z); f("phi", phi); f("vx", vx); f("vz", vz); f("omega", omega); f("fx", fx); f("fz", fz);
-    f("moment", moment); f("x_ref", x_ref); f("z_ref", z_ref); f("packed", packed);
+    f("kinematics", kin); f("phi", phi); f("fx", fx); f("fz", fz); f("moment", moment);
+    f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state);
     f("contact_i", contact_i); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
     f("contact_force", contact_force); f("contact_params", contact_params); f("contact_touching", contact_touching);
@@ -154,10 +155,9 @@ Loaded load(const h5::File& f) {
   const auto n = static_cast<std::size_t>(L.s.discs), m = static_cast<std::size_t>(L.s.bonds);
   const auto c = static_cast<std::size_t>(L.s.contacts), k = static_cast<std::size_t>(L.s.cracks);
   bool ok = L.s.discs >= 0 && L.s.bonds >= 0 && L.s.contacts >= 0 && L.s.cracks >= 0 && L.s.divisions >= 0;
-  for (auto* v : {&L.a.x, &L.a.z, &L.a.phi, &L.a.vx, &L.a.vz, &L.a.omega, &L.a.fx, &L.a.fz, &L.a.moment, &L.a.x_ref,
-                  &L.a.z_ref})
-    ok = ok && v->size() == n;
-  ok = ok && L.a.packed.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
+  for (auto* v : {&L.a.phi, &L.a.fx, &L.a.fz, &L.a.moment}) ok = ok && v->size() == n;
+  ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
+  ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
        L.a.contact_i.size() == c && L.a.contact_j.size() == c &&
        L.a.contact_shear.size() == c && L.a.contact_force.size() == 3 * c && L.a.contact_params.size() == c &&
        L.a.contact_touching.size() == c && L.a.crack_time.size() == k && L.a.crack_x.size() == k &&
@@ -234,9 +234,8 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
 
   Arrays a;
   const Discs& d = im.d;
-  a.x = d.x; a.z = d.z; a.phi = d.phi; a.vx = d.vx; a.vz = d.vz; a.omega = d.omega;
+  a.kin = flatten<double>(d.kin); a.phi = d.phi;
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
-  a.packed = flatten<double>(d.packed);
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state;
   a.contact_i = im.c.i; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
   a.contact_force = flatten<double>(im.c.force); a.contact_params = im.c.params; a.contact_touching = im.c.touching;
@@ -277,11 +276,9 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
 
   Arrays& a = L.a;
   Discs& d = im.d;
-  d.x = std::move(a.x); d.z = std::move(a.z); d.phi = std::move(a.phi);
-  d.vx = std::move(a.vx); d.vz = std::move(a.vz); d.omega = std::move(a.omega);
+  d.kin = unflatten<Kinematics>(a.kin); d.phi = std::move(a.phi);
   d.fx = std::move(a.fx); d.fz = std::move(a.fz); d.moment = std::move(a.moment);
   d.x_ref = std::move(a.x_ref); d.z_ref = std::move(a.z_ref);
-  d.packed = unflatten<Kinematics>(a.packed);
   im.b.shear_force = std::move(a.bond_shear); im.b.state = std::move(a.bond_state);
   im.c.i = std::move(a.contact_i); im.c.j = std::move(a.contact_j); im.c.shear_force = std::move(a.contact_shear);
   im.c.force = unflatten<PairForce>(a.contact_force); im.c.params = std::move(a.contact_params);

@@ -229,6 +229,7 @@ std::vector<T> File::read(const std::string& path) const {
   template void File::write<T>(const std::string&, const std::vector<T>&, std::vector<hsize_t>, bool); \
   template std::vector<T> File::read<T>(const std::string&) const;
 MDEM_H5_INSTANTIATE(double)
+MDEM_H5_INSTANTIATE(float)
 MDEM_H5_INSTANTIATE(int32_t)
 MDEM_H5_INSTANTIATE(int64_t)
 MDEM_H5_INSTANTIATE(uint8_t)

@@ -13,6 +13,7 @@ namespace mdem::solver::h5 {
 
 template <typename T> hid_t native_type();
 template <> inline hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
+template <> inline hid_t native_type<float>() { return H5T_NATIVE_FLOAT; }
 template <> inline hid_t native_type<int32_t>() { return H5T_NATIVE_INT32; }
 template <> inline hid_t native_type<int64_t>() { return H5T_NATIVE_INT64; }
 template <> inline hid_t native_type<uint8_t>() { return H5T_NATIVE_UINT8; }

@@ -12,11 +12,11 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
   out_j.clear();
   const std::size_t n = d.size();
   if (n < 2) return;
-  double xmin = d.x[0], xmax = d.x[0], zmin = d.z[0], zmax = d.z[0], rmax = 0.0;
+  double xmin = d.kin[0].x, xmax = d.kin[0].x, zmin = d.kin[0].z, zmax = d.kin[0].z, rmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    xmin = std::min(xmin, d.x[k]); xmax = std::max(xmax, d.x[k]);
-    zmin = std::min(zmin, d.z[k]); zmax = std::max(zmax, d.z[k]);
-    rmax = std::max(rmax, d.radius[k]);
+    xmin = std::min(xmin, d.kin[k].x); xmax = std::max(xmax, d.kin[k].x);
+    zmin = std::min(zmin, d.kin[k].z); zmax = std::max(zmax, d.kin[k].z);
+    rmax = std::max(rmax, d.kin[k].radius);
   }
   const double cell = std::max(2.0 * rmax * scale + extra, 1e-12);
   // Cap the grid at ~4 cells per disc so a scattered model cannot exhaust memory.
@@ -33,8 +33,8 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
   cell_start_.assign(ncell + 1, 0);
   cell_of_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const int cx = std::min(nx - 1, static_cast<int>((d.x[k] - xmin) / size));
-    const int cz = std::min(nz - 1, static_cast<int>((d.z[k] - zmin) / size));
+    const int cx = std::min(nx - 1, static_cast<int>((d.kin[k].x - xmin) / size));
+    const int cz = std::min(nz - 1, static_cast<int>((d.kin[k].z - zmin) / size));
     cell_of_[k] = cz * nx + cx;
     ++cell_start_[static_cast<std::size_t>(cell_of_[k]) + 1];
   }
@@ -62,8 +62,8 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
         for (int32_t s = cell_start_[cc]; s < cell_start_[cc + 1]; ++s) {
           const int32_t b = cell_items_[static_cast<std::size_t>(s)];
           if (static_cast<std::size_t>(b) <= a) continue;
-          const double rx = d.x[b] - d.x[a], rz = d.z[b] - d.z[a];
-          const double reach = (d.radius[a] + d.radius[b]) * scale + extra;
+          const double rx = d.kin[b].x - d.kin[a].x, rz = d.kin[b].z - d.kin[a].z;
+          const double reach = (d.kin[a].radius + d.kin[b].radius) * scale + extra;
           if (rx * rx + rz * rz < reach * reach) found.push_back(b);
         }
       }

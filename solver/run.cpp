@@ -67,7 +67,7 @@ class EnergyWatch {
     if (moving_.empty()) return;
     const Discs& d = sim.discs();
     double p = 0.0;
-    for (int32_t k : moving_) p -= d.fx[k] * d.vx[k] + d.fz[k] * d.vz[k];
+    for (int32_t k : moving_) p -= d.fx[k] * d.kin[k].vx + d.fz[k] * d.kin[k].vz;
     acc.support_work += p * sim.dt();
   }
 
@@ -83,7 +83,7 @@ class EnergyWatch {
     double drop = 0.0;
     if (gravity_ != 0.0)
       for (std::size_t k = 0; k < d.size(); ++k)
-        if (d.support[k] == 0) drop += d.mass[k] * (d.z0[k] - d.z[k]);
+        if (d.support[k] == 0) drop += d.mass[k] * (d.z0[k] - d.kin[k].z);
     const double available = acc.initial + acc.support_work + acc.body_work + gravity_ * drop;
     const bool runaway = !std::isfinite(o.kinetic_energy) ||
                          (std::isfinite(available) && o.kinetic_energy > kFactor * std::max(available, 0.0) + floor_);
@@ -93,12 +93,12 @@ class EnergyWatch {
     double vmax = -1.0;
     for (std::size_t k = 0; k < d.size(); ++k) {
       if (d.support[k] != 0) continue;
-      const double v = std::hypot(d.vx[k], d.vz[k]);
+      const double v = std::hypot(d.kin[k].vx, d.kin[k].vz);
       if (!(v <= vmax)) { vmax = v; worst = k; }
     }
     std::ostringstream msg;
     msg << "unstable at step " << sim.steps() << " (t = " << sim.time() << " s): disc " << worst << " at ("
-        << d.x[worst] << ", " << d.z[worst] << ") m moves fastest (" << vmax << " m/s); kinetic energy "
+        << d.kin[worst].x << ", " << d.kin[worst].z << ") m moves fastest (" << vmax << " m/s); kinetic energy "
         << o.kinetic_energy << " J exceeds " << kFactor << "x what the start and the loads can supply ("
         << available << " J), so the scheme is creating energy: dt = " << sim.dt() << " s ("
         << sim.time_step().criterion
@@ -117,7 +117,7 @@ class EnergyWatch {
     const double az = model.loads.ground.z.empty() ? 0.0 : -model.loads.ground.z.acc_at(t);
     double px = 0.0, pz = 0.0;
     for (std::size_t k = 0; k < d.size(); ++k)
-      if (d.support[k] == 0) { px += d.mass[k] * d.vx[k]; pz += d.mass[k] * d.vz[k]; }
+      if (d.support[k] == 0) { px += d.mass[k] * d.kin[k].vx; pz += d.mass[k] * d.kin[k].vz; }
     return ax * px + az * pz;
   }
 

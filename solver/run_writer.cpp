@@ -206,7 +206,9 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
 
   f.write_strings("/divisions/name", model.assembly.division_names);
   f.write_strings("/supports/name", model.assembly.support_names);
-  f.write("/particles/radius", d.radius);
+  std::vector<double> radius(w.n);
+  for (std::size_t k = 0; k < w.n; ++k) radius[k] = d.kin[k].radius;
+  f.write("/particles/radius", radius);
   f.write("/particles/mass", d.mass);
   f.write("/particles/division", d.division);
   f.write("/particles/support", d.support);
@@ -309,9 +311,9 @@ void RunWriter::write_frame(const Simulation& sim) {
   const double t = sim.time();
   w.set(f_time).append(&t, 1);
   w.scratch_d.resize(2 * w.n);
-  for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.x[k]; w.scratch_d[2 * k + 1] = d.z[k]; }
+  for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.kin[k].x; w.scratch_d[2 * k + 1] = d.kin[k].z; }
   w.set(f_pos).append(w.scratch_d.data(), 1);
-  for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.vx[k]; w.scratch_d[2 * k + 1] = d.vz[k]; }
+  for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.kin[k].vx; w.scratch_d[2 * k + 1] = d.kin[k].vz; }
   w.set(f_vel).append(w.scratch_d.data(), 1);
   w.set(f_rot).append(d.phi.data(), 1);
   w.set(f_state).append(b.state.data(), 1);

@@ -43,11 +43,12 @@ void Simulation::Impl::setup() {
   gravity = model.loads.gravity;
   damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
 
-  d.x = a.x; d.z = a.z; d.radius = a.radius; d.division = a.division; d.support = a.support;
-  d.x0 = a.x; d.z0 = a.z; d.x_ref = a.x; d.z_ref = a.z;
-  d.phi.assign(n, 0.0); d.vx.assign(n, 0.0); d.vz.assign(n, 0.0); d.omega.assign(n, 0.0);
+  d.division = a.division; d.support = a.support;
+  d.x0 = a.x; d.z0 = a.z;
+  d.x_ref.assign(a.x.begin(), a.x.end()); d.z_ref.assign(a.z.begin(), a.z.end());
+  d.phi.assign(n, 0.0);
   d.fx.assign(n, 0.0); d.fz.assign(n, 0.0); d.moment.assign(n, 0.0);
-  d.mass.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n); d.packed.resize(n);
+  d.mass.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n); d.kin.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
     const double rho_disc = m.density / m.packing_fraction;  // keeps the mass per area ρ·t
@@ -57,7 +58,7 @@ void Simulation::Impl::setup() {
     const bool free = a.support[k] == 0;
     d.inv_mass[k] = free ? 1.0 / d.mass[k] : 0.0;
     d.inv_inertia[k] = free ? 2.0 / (d.mass[k] * r * r) : 0.0;
-    d.packed[k] = {d.x[k], d.z[k], 0.0, 0.0, 0.0, r};
+    d.kin[k] = {a.x[k], a.z[k], 0.0, 0.0, 0.0, r};
   }
   // A division whose discs are all supports is a support division (ground, platens).
   std::vector<bool> support_division(a.division_names.size(), true);
@@ -66,7 +67,7 @@ void Simulation::Impl::setup() {
   table = make_pair_table(model.materials, a.joints, support_division);
 
   double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
-  for (double r : d.radius) { rmin = std::min(rmin, r); rmax = std::max(rmax, r); }
+  for (const Kinematics& q : d.kin) { rmin = std::min(rmin, q.radius); rmax = std::max(rmax, q.radius); }
   skin = model.settings.skin > 0.0 ? model.settings.skin : 0.2 * rmin;
 
   create_bonds();
@@ -86,29 +87,33 @@ void Simulation::Impl::setup() {
   double xmin = zmin, xmax = zmax;
   for (std::size_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
-    zmax = std::max(zmax, d.z[k]); zmin = std::min(zmin, d.z[k]);
-    xmin = std::min(xmin, d.x[k]); xmax = std::max(xmax, d.x[k]);
+    zmax = std::max(zmax, d.kin[k].z); zmin = std::min(zmin, d.kin[k].z);
+    xmin = std::min(xmin, d.kin[k].x); xmax = std::max(xmax, d.kin[k].x);
   }
   const double zlo = zmin + 0.25 * (zmax - zmin), zhi = zmin + 0.75 * (zmax - zmin);
   for (std::size_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
     const auto id = static_cast<int32_t>(k);
-    if (d.z[k] > zmax - 1.5 * rmax) top_discs.push_back(id);
-    if (d.z[k] >= zlo && d.z[k] <= zhi) {
-      if (d.x[k] < xmin + 1.5 * rmax) left_discs.push_back(id);
-      if (d.x[k] > xmax - 1.5 * rmax) right_discs.push_back(id);
+    if (d.kin[k].z > zmax - 1.5 * rmax) top_discs.push_back(id);
+    if (d.kin[k].z >= zlo && d.kin[k].z <= zhi) {
+      if (d.kin[k].x < xmin + 1.5 * rmax) left_discs.push_back(id);
+      if (d.kin[k].x > xmax - 1.5 * rmax) right_discs.push_back(id);
     }
   }
   width0 = std::max(xmax - xmin, 1e-12);
-  double bxmin = d.x.empty() ? 0 : d.x[0], bxmax = bxmin, bzmin = d.z.empty() ? 0 : d.z[0], bzmax = bzmin;
+  double bxmin = n == 0 ? 0 : d.kin[0].x, bxmax = bxmin, bzmin = n == 0 ? 0 : d.kin[0].z, bzmax = bzmin;
   for (std::size_t k = 0; k < n; ++k) {
-    bxmin = std::min(bxmin, d.x[k]); bxmax = std::max(bxmax, d.x[k]);
-    bzmin = std::min(bzmin, d.z[k]); bzmax = std::max(bzmax, d.z[k]);
+    bxmin = std::min(bxmin, d.kin[k].x); bxmax = std::max(bxmax, d.kin[k].x);
+    bzmin = std::min(bzmin, d.kin[k].z); bzmax = std::max(bzmax, d.kin[k].z);
   }
   const double span = std::max({bxmax - bxmin, bzmax - bzmin, 1.0});  // at least 1 m
   const double margin = model.settings.bounds_margin * span;
   box_xmin = bxmin - margin; box_xmax = bxmax + margin;
   box_zmin = bzmin - margin; box_zmax = bzmax + margin;
+  // x_ref, z_ref are floats: anywhere inside the box, rounding moves them by less than this,
+  // which the skin test takes off the half skin so that no contact can be missed.
+  const double extent = std::max({std::abs(box_xmin), std::abs(box_xmax), std::abs(box_zmin), std::abs(box_zmax)});
+  ref_rounding = 2.0 * extent * std::ldexp(1.0, -23);
 
   prescribe_supports(0.0, 0.0);
   compute_forces();
@@ -136,8 +141,8 @@ void Simulation::Impl::create_bonds() {
     if (d.support[i] != 0 && d.support[i] == d.support[j]) return false;  // moves as one: never strained
     const PairParams& pp = table.at(d.division[i], d.division[j]);
     if (!pp.bonded) return false;
-    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
-    return (d.radius[i] + d.radius[j]) * pp.alpha > std::sqrt(dx * dx + dz * dz);
+    const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
+    return (d.kin[i].radius + d.kin[j].radius) * pp.alpha > std::sqrt(dx * dx + dz * dz);
   };
   std::size_t count = 0;
   for (std::size_t p = 0; p < pi.size(); ++p) count += bonds_here(p);
@@ -145,7 +150,7 @@ void Simulation::Impl::create_bonds() {
   for (std::size_t p = 0; p < pi.size(); ++p) {
     if (!bonds_here(p)) continue;
     const int32_t i = pi[p], j = pj[p];
-    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
+    const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
     b.i.push_back(i);
     b.j.push_back(j);
     b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
@@ -204,7 +209,10 @@ void Simulation::Impl::rebuild_contacts() {
   c.force.reserve(np); c.force.resize(np);
   c.touching.reserve(np); c.touching.resize(np);
   build_incidence(d.size(), c.i, c.j, pair_inc);
-  for (std::size_t k = 0; k < d.size(); ++k) { d.x_ref[k] = d.x[k]; d.z_ref[k] = d.z[k]; }
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    d.x_ref[k] = static_cast<float>(d.kin[k].x);
+    d.z_ref[k] = static_cast<float>(d.kin[k].z);
+  }
   ++rebuilds;
 }
 
@@ -231,8 +239,8 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
     } else if (sm.kind == SupportMotion::Kind::constant_velocity) {
       px += sm.vx * t_next; pz += sm.vz * t_next; vx = sm.vx; vz = sm.vz;
     }
-    d.x[k] = px; d.z[k] = pz; d.vx[k] = vx; d.vz[k] = vz; d.omega[k] = 0.0; d.phi[k] = 0.0;
-    d.packed[k] = {px, pz, vx, vz, 0.0, d.radius[k]};
+    d.kin[k] = {px, pz, vx, vz, 0.0, d.kin[k].radius};
+    d.phi[k] = 0.0;
   }
 }
 
@@ -241,7 +249,7 @@ void Simulation::Impl::compute_forces() {
   const int64_t m = static_cast<int64_t>(b.size());
   const int64_t np = static_cast<int64_t>(c.size());
   const int64_t n = static_cast<int64_t>(d.size());
-  const Kinematics* K = d.packed.data();
+  const Kinematics* K = d.kin.data();
   const double* MS = d.mass.data();
   PairForce* F = c.force.data();
   const PairParams* P = table.rows.data();
@@ -352,7 +360,7 @@ void Simulation::Impl::compute_forces() {
       const int32_t q = *it;
       const uint8_t cause = b.state[static_cast<std::size_t>(q)];
       const int32_t i = b.i[q], j = b.j[q];
-      cracks.push_back({time, q, cause, 0.5 * (d.x[i] + d.x[j]), 0.5 * (d.z[i] + d.z[j])});
+      cracks.push_back({time, q, cause, 0.5 * (d.kin[i].x + d.kin[j].x), 0.5 * (d.kin[i].z + d.kin[j].z)});
       auto& dc = division_cracks[static_cast<std::size_t>(std::min(d.division[i], d.division[j]))];
       if (cause == static_cast<uint8_t>(BondState::cracked_tension)) { ++dc[0]; ++cracks_tension; }
       else { ++dc[1]; ++cracks_shear; }
@@ -369,11 +377,11 @@ bool Simulation::Impl::watchdog(double worst) {
   for (int64_t k = 0; k < n; ++k) {
     const double s = step_fraction(k);
     const bool bad_step = !(s < 0.25);
-    const bool outside = d.x[k] < box_xmin || d.x[k] > box_xmax || d.z[k] < box_zmin || d.z[k] > box_zmax;
+    const bool outside = d.kin[k].x < box_xmin || d.kin[k].x > box_xmax || d.kin[k].z < box_zmin || d.kin[k].z > box_zmax;
     if (!bad_step && !outside) continue;
     std::ostringstream msg;
-    msg << "unstable at step " << steps << " (t = " << time << " s): disc " << k << " at (" << d.x[k] << ", "
-        << d.z[k] << ") m";
+    msg << "unstable at step " << steps << " (t = " << time << " s): disc " << k << " at (" << d.kin[k].x << ", "
+        << d.kin[k].z << ") m";
     if (bad_step)
       msg << " moved " << s << " of its radius in one step; dt = " << dt << " s (" << dt_choice.criterion
           << ") is too large for the stiffness, or a load is far too strong: lower time_step.factor, "
@@ -400,21 +408,22 @@ bool Simulation::step() {
   const double h = s.dt;
   const int64_t n = static_cast<int64_t>(d.size());
   const double c = s.damping_c;
-  const double half_skin2 = 0.25 * s.skin * s.skin;
+  const double half_skin = std::max(0.0, 0.5 * s.skin - s.ref_rounding);
+  const double half_skin2 = half_skin * half_skin;
   int moved_far = 0;
 
   // Half kick and drift of the free discs (velocity Verlet = central difference, eq. 1–2).
 #pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : moved_far)
   for (int64_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
-    d.vx[k] += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * d.vx[k]);
-    d.vz[k] += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * d.vz[k]);
-    d.omega[k] += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * d.omega[k]);
-    d.x[k] += h * d.vx[k];
-    d.z[k] += h * d.vz[k];
-    d.phi[k] += h * d.omega[k];
-    d.packed[k] = {d.x[k], d.z[k], d.vx[k], d.vz[k], d.omega[k], d.radius[k]};
-    const double ex = d.x[k] - d.x_ref[k], ez = d.z[k] - d.z_ref[k];
+    Kinematics& q = d.kin[k];
+    q.vx += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * q.vx);
+    q.vz += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * q.vz);
+    q.omega += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * q.omega);
+    q.x += h * q.vx;
+    q.z += h * q.vz;
+    d.phi[k] += h * q.omega;
+    const double ex = q.x - d.x_ref[k], ez = q.z - d.z_ref[k];
     if (ex * ex + ez * ez > half_skin2) moved_far = 1;
   }
   s.prescribe_supports(s.time, s.time + h);
@@ -424,7 +433,7 @@ bool Simulation::step() {
     // Supports move too; check them only when they are prescribed to move.
     for (int64_t k = 0; k < n && !moved_far; ++k) {
       if (d.support[k] == 0) continue;
-      const double ex = d.x[k] - d.x_ref[k], ez = d.z[k] - d.z_ref[k];
+      const double ex = d.kin[k].x - d.x_ref[k], ez = d.kin[k].z - d.z_ref[k];
       if (ex * ex + ez * ez > half_skin2) moved_far = 1;
     }
   }
@@ -438,9 +447,9 @@ bool Simulation::step() {
 #pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : worst)
   for (int64_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
-    d.vx[k] = (d.vx[k] + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
-    d.vz[k] = (d.vz[k] + 0.5 * h * d.fz[k] * d.inv_mass[k]) * shrink;
-    d.omega[k] = (d.omega[k] + 0.5 * h * d.moment[k] * d.inv_inertia[k]) * shrink;
+    d.kin[k].vx = (d.kin[k].vx + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
+    d.kin[k].vz = (d.kin[k].vz + 0.5 * h * d.fz[k] * d.inv_mass[k]) * shrink;
+    d.kin[k].omega = (d.kin[k].omega + 0.5 * h * d.moment[k] * d.inv_inertia[k]) * shrink;
     worst = std::max(worst, s.step_fraction(k));
   }
   return s.watchdog(worst);
@@ -462,7 +471,7 @@ int64_t Simulation::neighbour_rebuilds() const { return impl_->rebuilds; }
 double Simulation::bond_normal_force(std::size_t q) const {
   const Impl& s = *impl_;
   const auto i = static_cast<std::size_t>(s.b.i[q]), j = static_cast<std::size_t>(s.b.j[q]);
-  const double dx = s.d.x[j] - s.d.x[i], dz = s.d.z[j] - s.d.z[i];
+  const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
   const double stretch = std::sqrt(dx * dx + dz * dz) - s.b.rest_length[q];
   const auto state = static_cast<BondState>(s.b.state[q]);
   if (state != BondState::intact && stretch >= 0.0) return 0.0;  // a crack carries no tension
@@ -474,8 +483,8 @@ double Simulation::contact_normal_force(std::size_t q) const {
   const Impl& s = *impl_;
   if (!s.c.touching[q]) return 0.0;
   const auto i = static_cast<std::size_t>(s.c.i[q]), j = static_cast<std::size_t>(s.c.j[q]);
-  const double dx = s.d.x[j] - s.d.x[i], dz = s.d.z[j] - s.d.z[i];
-  const double overlap = s.d.radius[i] + s.d.radius[j] - std::sqrt(dx * dx + dz * dz);
+  const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
+  const double overlap = s.d.kin[i].radius + s.d.kin[j].radius - std::sqrt(dx * dx + dz * dz);
   return overlap > 0.0 ? s.table.rows[s.c.params[q]].kn_contact * overlap : 0.0;
 }
 
@@ -494,26 +503,26 @@ Observables Simulation::observe() const {
   double ke = 0.0;
   for (std::size_t k = 0; k < d.size(); ++k) {
     if (d.support[k] == 0)
-      ke += 0.5 * d.mass[k] * (d.vx[k] * d.vx[k] + d.vz[k] * d.vz[k] +
-                               0.5 * d.radius[k] * d.radius[k] * d.omega[k] * d.omega[k]);
+      ke += 0.5 * d.mass[k] * (d.kin[k].vx * d.kin[k].vx + d.kin[k].vz * d.kin[k].vz +
+                               0.5 * d.kin[k].radius * d.kin[k].radius * d.kin[k].omega * d.kin[k].omega);
     if (s.ground_group != 0 && d.support[k] == s.ground_group) o.base_shear += d.fx[k];
     if (s.platen_top != 0 && d.support[k] == s.platen_top) o.platen_force += d.fz[k];
   }
   o.kinetic_energy = ke;
   if (!s.top_discs.empty()) {
     double sum = 0.0;
-    for (int32_t k : s.top_discs) sum += d.x[k] - d.x0[k];
+    for (int32_t k : s.top_discs) sum += d.kin[k].x - d.x0[k];
     o.top_displacement = sum / static_cast<double>(s.top_discs.size()) - o.ground_displacement;
   }
   if (!s.left_discs.empty() && !s.right_discs.empty()) {
     double l = 0.0, r = 0.0;
-    for (int32_t k : s.left_discs) l += d.x[k] - d.x0[k];
-    for (int32_t k : s.right_discs) r += d.x[k] - d.x0[k];
+    for (int32_t k : s.left_discs) l += d.kin[k].x - d.x0[k];
+    for (int32_t k : s.right_discs) r += d.kin[k].x - d.x0[k];
     o.lateral_strain = (r / static_cast<double>(s.right_discs.size()) - l / static_cast<double>(s.left_discs.size())) / s.width0;
   }
   auto group_dz = [&](int g) {
     for (std::size_t k = 0; k < d.size(); ++k)
-      if (d.support[k] == g) return d.z0[k] - d.z[k];
+      if (d.support[k] == g) return d.z0[k] - d.kin[k].z;
     return 0.0;
   };
   if (s.platen_top != 0) o.platen_displacement = group_dz(s.platen_top) - (s.platen_bottom ? group_dz(s.platen_bottom) : 0.0);
@@ -555,7 +564,7 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
     const double kn = p.kn_pore + p.kn_contact, ks = p.ks_pore + p.ks_contact;
     if (kn > 0.0) {
       const double et = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
-      const double mi = d.mass[b.i[q]], ri = d.radius[b.i[q]];
+      const double mi = d.mass[b.i[q]], ri = d.kin[b.i[q]].radius;
       const double rho_t = mi / (std::numbers::pi * ri * ri);
       vmax = std::max(vmax, std::sqrt(et / rho_t));
     }
@@ -565,9 +574,9 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   // (nearly) touch.
   for (std::size_t q = 0; q < c.size(); ++q) {
     const auto i = static_cast<std::size_t>(c.i[q]), j = static_cast<std::size_t>(c.j[q]);
-    const double dx = d.x[j] - d.x[i], dz = d.z[j] - d.z[i];
+    const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
     const double dist = std::sqrt(dx * dx + dz * dz);
-    const double reach = d.radius[i] + d.radius[j];
+    const double reach = d.kin[i].radius + d.kin[j].radius;
     const PairParams& p = t.rows[c.params[q]];
     const bool bonded = p.bonded && dist < p.alpha * reach;
     const bool overlapping = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
@@ -603,7 +612,7 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   }
   if (!(choice.dt < 1e300)) {  // nothing connected: free fall; pick a step from the geometry
     double rmin = std::numeric_limits<double>::max();
-    for (double r : d.radius) rmin = std::min(rmin, r);
+    for (const Kinematics& q : d.kin) rmin = std::min(rmin, q.radius);
     choice.dt = s.dt > 0.0 ? s.dt : 1e-4;
     choice.criterion = s.dt > 0.0 ? "given in the input" : "no springs: default 1e-4 s";
     (void)rmin;

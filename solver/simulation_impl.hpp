@@ -22,6 +22,7 @@ struct Simulation::Impl {
   Incidence pair_inc;  // per disc, its Verlet pairs (bonds included)
   TimeStepChoice dt_choice;
   double dt = 0.0, time = 0.0, skin = 0.0;
+  double ref_rounding = 0.0;  // bound of the float rounding of x_ref, z_ref [m]
   int64_t steps = 0, rebuilds = 0;
   double interactions = 0.0;  // running sum of bonds + touching contacts per step
   int threads = 1;
@@ -50,11 +51,11 @@ struct Simulation::Impl {
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with
   // no spring or contact cannot be unstable (free flight), so it counts only if it has one.
   double step_fraction(int64_t k) const {
-    if (!std::isfinite(d.x[k]) || !std::isfinite(d.z[k]) || !std::isfinite(d.vx[k]) || !std::isfinite(d.vz[k]))
+    if (!std::isfinite(d.kin[k].x) || !std::isfinite(d.kin[k].z) || !std::isfinite(d.kin[k].vx) || !std::isfinite(d.kin[k].vz))
       return 1e300;
     const bool connected = pair_inc.offset[k + 1] > pair_inc.offset[k];
     if (!connected) return 0.0;
-    return std::max(std::abs(d.vx[k]), std::abs(d.vz[k])) * dt / d.radius[k];
+    return std::max(std::abs(d.kin[k].vx), std::abs(d.kin[k].vz)) * dt / d.kin[k].radius;
   }
   double ground_acc_x(double t) const {
     return model.loads.ground.x.empty() ? 0.0 : model.loads.ground.x.acc_at(t);

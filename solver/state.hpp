@@ -5,10 +5,13 @@
 
 namespace mdem::solver {
 
-// What a pair's force evaluation reads of each disc, packed in one 48-byte record so a
-// pair costs two cache lines instead of twelve array reads. Refreshed after every drift.
+// Position, velocity and size of a disc in one 48-byte record: a pair's force evaluation
+// reads two cache lines instead of twelve arrays, and the integrator updates it in place.
 struct Kinematics {
-  double x, z, vx, vz, omega, radius;
+  double x, z;      // position [m]
+  double vx, vz;    // velocity [m/s] (integer time levels, velocity Verlet)
+  double omega;     // angular velocity [rad/s, counter-clockwise]
+  double radius;    // [m]
 };
 
 // The result of one pair (its pore-spring and element spring together) for the gather: force
@@ -17,19 +20,18 @@ struct PairForce {
   double fx, fz, fs;
 };
 
-// One index per disc, SI units; ~190 bytes per disc with the packed kinematics.
+// One index per disc, SI units; 136 bytes per disc.
 struct Discs {
-  std::vector<double> x, z, phi;          // position [m], rotation [rad, counter-clockwise]
-  std::vector<double> vx, vz, omega;      // velocities (integer time levels, velocity Verlet)
+  std::vector<Kinematics> kin;            // x, z, vx, vz, omega, radius
+  std::vector<double> phi;                // rotation [rad, counter-clockwise]
   std::vector<double> fx, fz, moment;     // resultant force [N] and moment [N·m] on the disc
-  std::vector<double> radius, mass, inv_mass, inv_inertia;  // inertia = m r²/2
-  std::vector<Kinematics> packed;         // copy of x, z, vx, vz, omega, radius for the force loops
+  std::vector<double> mass, inv_mass, inv_inertia;  // inertia = m r²/2; inverses 0 for supports
   std::vector<double> x0, z0;             // initial position (support motion, output)
-  std::vector<double> x_ref, z_ref;       // position at the last neighbour rebuild (skin test)
+  std::vector<float> x_ref, z_ref;        // position at the last neighbour rebuild (skin test; µm is plenty)
   std::vector<int32_t> division;
   std::vector<int32_t> support;           // 0 free, g > 0 support group g (prescribed motion)
 
-  std::size_t size() const { return x.size(); }
+  std::size_t size() const { return kin.size(); }
 };
 
 // Values written to run.h5 (bond_state); keep them stable.

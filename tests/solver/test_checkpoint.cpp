@@ -143,7 +143,7 @@ TEST(Checkpoint, StoppedTwiceAndResumedEqualsUninterrupted) {
   EXPECT_EQ(meta_int(path, "steps"), meta_int(ref, "steps"));
   EXPECT_FALSE(fs::exists(path + ".checkpoint"));
   EXPECT_FALSE(fs::exists(path + ".partial"));
-  EXPECT_FALSE(fixtures::read_dataset(path, "/checkpoint/x").exists) << "a finished file carries no checkpoint";
+  EXPECT_FALSE(fixtures::read_dataset(path, "/checkpoint/kinematics").exists) << "a finished file carries no checkpoint";
   expect_same_datasets(ref, path);
 }
 
@@ -202,12 +202,12 @@ TEST(Checkpoint, ChangedCheckpointDataIsRefused) {
   {  // one velocity changed in place, as a bit flip on disk would
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    const hid_t ds = H5Dopen2(f, "/checkpoint/vx", H5P_DEFAULT);
+    const hid_t ds = H5Dopen2(f, "/checkpoint/kinematics", H5P_DEFAULT);  // x, z, vx, vz, omega, r per disc
     ASSERT_GE(ds, 0);
-    std::vector<double> vx(static_cast<std::size_t>(fixtures::read_dataset(path, "/particles/radius").dims.at(0)));
-    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, vx.data());
-    vx[100] += 1e-9;
-    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, vx.data());
+    std::vector<double> kin(6 * static_cast<std::size_t>(fixtures::read_dataset(path, "/particles/radius").dims.at(0)));
+    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, kin.data());
+    kin[6 * 100 + 2] += 1e-9;  // vx of disc 100
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, kin.data());
     H5Dclose(ds);
     H5Fclose(f);
   }

@@ -18,9 +18,9 @@ TEST(Energy, ConservedWithoutDamping) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (std::size_t k = 0; k < d.size(); ++k) {
-    d.vx[k] = 1e-3 * u(rng);
-    d.vz[k] = 1e-3 * u(rng);
-    d.omega[k] = 1e-3 / r * u(rng);
+    d.kin[k].vx = 1e-3 * u(rng);
+    d.kin[k].vz = 1e-3 * u(rng);
+    d.kin[k].omega = 1e-3 / r * u(rng);
   }
   auto energy = [&] {
     const auto o = sim.observe();

@@ -19,7 +19,7 @@ TEST(FreeFall, MatchesParabola) {
   ASSERT_NEAR(t, 1.0, 1e-12);
   const double expected = 10.0 - 0.5 * 9.80665 * t * t;
   // 1000 additions of O(10) numbers: round-off below 1e-12 relative.
-  EXPECT_NEAR(sim.discs().z[0], expected, 1e-10);
-  EXPECT_NEAR(sim.discs().vz[0], -9.80665 * t, 1e-10);
-  EXPECT_DOUBLE_EQ(sim.discs().x[0], 0.0);
+  EXPECT_NEAR(sim.discs().kin[0].z, expected, 1e-10);
+  EXPECT_NEAR(sim.discs().kin[0].vz, -9.80665 * t, 1e-10);
+  EXPECT_DOUBLE_EQ(sim.discs().kin[0].x, 0.0);
 }

@@ -42,9 +42,9 @@ double slide_distance(double theta, double mu) {
   model.loads.ground.x.vel.assign(10, 0.0);
   model.loads.ground.x.disp.assign(10, 0.0);
   solver::Simulation sim(std::move(model));
-  const double x_start = sim.discs().x[plane_discs];
+  const double x_start = sim.discs().kin[plane_discs].x;
   while (sim.time() < 0.2) EXPECT_TRUE(sim.step());
-  return sim.discs().x[plane_discs] - x_start;
+  return sim.discs().kin[plane_discs].x - x_start;
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ TEST(TwoDiscs, AxialPeriodMatchesAnalytic) {
   ASSERT_EQ(sim.bonds().size(), 1u);
   // Start the pair moving apart symmetrically.
   auto& d = const_cast<solver::Discs&>(sim.discs());
-  d.vx[0] = -0.01;
-  d.vx[1] = 0.01;
+  d.kin[0].vx = -0.01;
+  d.kin[1].vx = 0.01;
   const double m = d.mass[0];
   const double analytic = 2.0 * std::numbers::pi * std::sqrt(0.5 * m / kn);
   // Upward zero crossings of the stretch, with linear interpolation between steps.
@@ -35,7 +35,7 @@ TEST(TwoDiscs, AxialPeriodMatchesAnalytic) {
   double prev = 0.0;
   while (crossings.size() < 21 && sim.steps() < 2'000'000) {
     ASSERT_TRUE(sim.step());
-    const double stretch = (d.x[1] - d.x[0]) - 2.2 * r;
+    const double stretch = (d.kin[1].x - d.kin[0].x) - 2.2 * r;
     if (prev < 0.0 && stretch >= 0.0)
       crossings.push_back(sim.time() - sim.dt() * stretch / (stretch - prev));
     prev = stretch;

@@ -37,8 +37,8 @@ double measured_speed(double kn, double ks, double* spacing, double* mass) {
   const auto& disc = sim.discs();
   while (t2 < 0.0 && sim.steps() < 2'000'000) {
     EXPECT_TRUE(sim.step());
-    if (t1 < 0.0 && disc.vx[s1] >= 0.5 * v) t1 = sim.time();
-    if (t2 < 0.0 && disc.vx[s2] >= 0.5 * v) t2 = sim.time();
+    if (t1 < 0.0 && disc.kin[s1].vx >= 0.5 * v) t1 = sim.time();
+    if (t2 < 0.0 && disc.kin[s2].vx >= 0.5 * v) t2 = sim.time();
   }
   *spacing = d;
   *mass = disc.mass[s1];
