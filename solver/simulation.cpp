@@ -79,6 +79,8 @@ void Simulation::Impl::setup() {
   break_buffer.assign(b.size(), 0);
 
   ground_group = group_named(a, "ground");
+  for (std::size_t k = 0; k < n; ++k)
+    if (a.support[k] != 0) support_discs.push_back(static_cast<int32_t>(k));
   platen_top = group_named(a, "platen_top");
   platen_bottom = group_named(a, "platen_bottom");
 
@@ -116,7 +118,7 @@ void Simulation::Impl::setup() {
   ref_rounding = 2.0 * extent * std::ldexp(1.0, -23);
 
   prescribe_supports(0.0, 0.0);
-  compute_forces();
+  compute_forces(false);
 
   // The per-disc geometry now lives in d (x0, z0, radius, division, support); the model keeps
   // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
@@ -219,16 +221,14 @@ void Simulation::Impl::rebuild_contacts() {
 // Supports move as prescribed: their positions are set, not integrated, so they cannot drift.
 void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
   const Loads& L = model.loads;
-  const std::size_t n = d.size();
   const bool ground_moves = L.ground.apply == MotionApply::support;
   const double ux = ground_moves ? L.ground.x.disp_at(t_next) : 0.0;
   const double uz = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_next) : 0.0;
   const double h = t_next - t_now;
   const double ux0 = ground_moves ? L.ground.x.disp_at(t_now) : 0.0;
   const double uz0 = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_now) : 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (const int32_t k : support_discs) {
     const int g = d.support[k];
-    if (g == 0) continue;
     SupportMotion sm;
     if (static_cast<std::size_t>(g) <= L.supports.size()) sm = L.supports[static_cast<std::size_t>(g - 1)];
     else if (g == ground_group) sm.kind = SupportMotion::Kind::ground;
@@ -244,7 +244,7 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
   }
 }
 
-void Simulation::Impl::compute_forces() {
+double Simulation::Impl::compute_forces(bool second_half_kick) {
   const double h = dt;
   const int64_t m = static_cast<int64_t>(b.size());
   const int64_t np = static_cast<int64_t>(c.size());
@@ -254,6 +254,7 @@ void Simulation::Impl::compute_forces() {
   PairForce* F = c.force.data();
   const PairParams* P = table.rows.data();
   int64_t touching = 0;
+  double worst = 0.0;  // largest step_fraction after the second half kick
   const int64_t broken_before = break_count.load(std::memory_order_relaxed);
 
   // Dynamic schedules: every pair writes only its own result and every disc sums its own
@@ -328,11 +329,12 @@ void Simulation::Impl::compute_forces() {
     }
 
     // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
+    const double shrink = 1.0 / (1.0 + 0.5 * h * damping_c);
     const double g = gravity_at(time);
     const bool body = model.loads.ground.apply == MotionApply::body;
     const double ax = body ? -ground_acc_x(time) : 0.0;
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
-#pragma omp for schedule(dynamic, 1024)
+#pragma omp for schedule(dynamic, 1024) reduction(max : worst)
     for (int64_t k = 0; k < n; ++k) {
       // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
       double fx = 0.0, fz = 0.0, fs = 0.0;
@@ -342,11 +344,23 @@ void Simulation::Impl::compute_forces() {
         const double sign = (code & 1) ? -1.0 : 1.0;
         fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
       }
-      if (d.support[k] == 0) {
+      const bool free = d.support[k] == 0;
+      if (free) {
         fx += MS[k] * ax;
         fz += MS[k] * (az - g);
       }
-      d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = K[k].radius * fs;
+      const double moment = K[k].radius * fs;
+      d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = moment;
+      // Second half kick of the step, here while the disc is in cache (one pass over the discs
+      // fewer); damping taken semi-implicitly so it never overshoots. No other disc's gather
+      // reads these velocities.
+      if (second_half_kick && free) {
+        Kinematics& v = d.kin[k];
+        v.vx = (v.vx + 0.5 * h * fx * d.inv_mass[k]) * shrink;
+        v.vz = (v.vz + 0.5 * h * fz * d.inv_mass[k]) * shrink;
+        v.omega = (v.omega + 0.5 * h * moment * d.inv_inertia[k]) * shrink;
+        worst = std::max(worst, step_fraction(k));
+      }
     }
   }
   interactions += static_cast<double>(m + touching);  // pore-springs + element springs
@@ -366,6 +380,7 @@ void Simulation::Impl::compute_forces() {
       else { ++dc[1]; ++cracks_shear; }
     }
   }
+  return worst;
 }
 
 // A disc that moves more than a quarter of its radius in one step, or a non-finite value,
@@ -429,29 +444,15 @@ bool Simulation::step() {
   s.prescribe_supports(s.time, s.time + h);
   s.time = static_cast<double>(s.steps + 1) * h;  // no round-off accumulation over 10⁶ steps
   ++s.steps;
-  if (!moved_far) {
-    // Supports move too; check them only when they are prescribed to move.
-    for (int64_t k = 0; k < n && !moved_far; ++k) {
-      if (d.support[k] == 0) continue;
+  if (!moved_far) {  // supports move too, as prescribed
+    for (const int32_t k : s.support_discs) {
       const double ex = d.kin[k].x - d.x_ref[k], ez = d.kin[k].z - d.z_ref[k];
-      if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+      if (ex * ex + ez * ez > half_skin2) { moved_far = 1; break; }
     }
   }
   if (moved_far) s.rebuild_contacts();
 
-  s.compute_forces();
-
-  // Second half kick: damping taken semi-implicitly so it never overshoots.
-  const double shrink = 1.0 / (1.0 + 0.5 * h * c);
-  double worst = 0.0;
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : worst)
-  for (int64_t k = 0; k < n; ++k) {
-    if (d.support[k] != 0) continue;
-    d.kin[k].vx = (d.kin[k].vx + 0.5 * h * d.fx[k] * d.inv_mass[k]) * shrink;
-    d.kin[k].vz = (d.kin[k].vz + 0.5 * h * d.fz[k] * d.inv_mass[k]) * shrink;
-    d.kin[k].omega = (d.kin[k].omega + 0.5 * h * d.moment[k] * d.inv_inertia[k]) * shrink;
-    worst = std::max(worst, s.step_fraction(k));
-  }
+  const double worst = s.compute_forces(true);  // and the second half kick
   return s.watchdog(worst);
 }
 

@@ -35,6 +35,7 @@ struct Simulation::Impl {
   std::string instability;
   int ground_group = 0, platen_top = 0, platen_bottom = 0;
   std::vector<int32_t> top_discs, left_discs, right_discs;
+  std::vector<int32_t> support_discs;  // discs with prescribed motion, in index order
   double width0 = 1.0;
   double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
   // Scratch for neighbour rebuilds (kept to avoid reallocation).
@@ -45,7 +46,9 @@ struct Simulation::Impl {
   void create_bonds();
   void rebuild_contacts();
   void prescribe_supports(double t_now, double t_next);
-  void compute_forces();
+  // Forces of the current positions; with second_half_kick, also the step's closing half kick.
+  // Returns the largest step_fraction after that kick (0 without it).
+  double compute_forces(bool second_half_kick);
   // worst: the largest step_fraction of this step, reduced in the last kick.
   bool watchdog(double worst);
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with
