@@ -1,6 +1,7 @@
 // Throughput benchmarks (issues 2 and 7). One CSV row per case and thread count:
 //   case, discs, bonds, mean_contacts, threads, steps, ns per particle-step,
-//   ns per interaction-step, M particle-steps/s, M interaction-steps/s, peak RSS per disc.
+//   ns per interaction-step, M particle-steps/s, M interaction-steps/s, peak RSS per disc,
+//   neighbour rebuilds during the timed steps.
 // Cases: a bonded triangular lattice under platen compression at any size (`lattice:N`), and
 // the named scenarios of scenarios/bench/ (`wall`: random-packed masonry wall under a sine,
 // ~2·10⁴ discs, cracking; `specimen`: a specimen compressed through failure).
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("case,discs,bonds,mean_contacts,threads,steps,ns_per_particle_step,ns_per_interaction_step,"
-              "M_particle_steps_per_s,M_interaction_steps_per_s,rss_bytes_per_disc\n");
+              "M_particle_steps_per_s,M_interaction_steps_per_s,rss_bytes_per_disc,rebuilds\n");
   for (const auto& name : cases) {
     for (const auto& th : threads) {
       solver::Model model;
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
       solver::Simulation sim(std::move(model));
       for (int k = 0; k < 50; ++k) sim.step();  // warm caches and the Verlet list
       const double inter0 = sim.mean_interactions() * static_cast<double>(sim.steps() + 1);
+      const int64_t rebuilds0 = sim.neighbour_rebuilds();
       const auto t0 = std::chrono::steady_clock::now();
       for (long k = 0; k < steps; ++k)
         if (!sim.step()) {
@@ -147,9 +149,10 @@ int main(int argc, char** argv) {
       std::size_t touching = 0;
       for (auto t : sim.contacts().touching) touching += t;
       const double ps = discs * static_cast<double>(steps);
-      std::printf("%s,%zu,%zu,%zu,%s,%ld,%.2f,%.2f,%.2f,%.2f,%.0f\n", label.c_str(), sim.discs().size(),
+      std::printf("%s,%zu,%zu,%zu,%s,%ld,%.2f,%.2f,%.2f,%.2f,%.0f,%lld\n", label.c_str(), sim.discs().size(),
                   sim.bonds().size(), touching, th.c_str(), steps, secs * 1e9 / ps, secs * 1e9 / inter,
-                  ps / secs / 1e6, inter / secs / 1e6, peak_rss_bytes() / discs);
+                  ps / secs / 1e6, inter / secs / 1e6, peak_rss_bytes() / discs,
+                  static_cast<long long>(sim.neighbour_rebuilds() - rebuilds0));
       std::fflush(stdout);
       if (memory) print_memory(sim);
     }
