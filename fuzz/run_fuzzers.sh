@@ -3,27 +3,33 @@
 # own, then a bounded fuzzing session on a fresh copy of the seed corpus (plus the regressions
 # that pass). Fails if any of them reports a crash, a hang, an out-of-memory or a sanitizer
 # error (docs/robustness.md, "Fuzzing and sanitizers").
-#   fuzz/run_fuzzers.sh BUILD_DIR SECONDS
+#   fuzz/run_fuzzers.sh BUILD_DIR SECONDS [JOBS]
+# JOBS harnesses run at the same time (default 2; libFuzzer itself uses one core), each
+# printing its lines when it ends. SECONDS=0 runs the saved regressions only.
 # Findings land in BUILD_DIR/fuzz/findings/<fuzzer>/ (crash-*, timeout-*, oom-*) with the log;
 # copy a finding into fuzz/regressions/ (named <corpus>-what.ext) to keep it as a seed.
 set -u
 build=${1:?build dir}
 seconds=${2:-60}
+jobs=${3:-2}
 src=$(cd "$(dirname "$0")/.." && pwd)
 fuzzbin=$build/fuzz
 findings=$build/fuzz/findings
 status=0
+logs=$(mktemp -d "${TMPDIR:-/tmp}/mdem-fuzz-logs.XXXXXX")
 
 # run HARNESS CORPUS MAX_LEN BUNDLED...: CORPUS names the seed folder fuzz/seeds/CORPUS/, the
 # prefix of fuzz/regressions/CORPUS-* and the dictionary fuzz/CORPUS.dict; MAX_LEN is the
 # largest input worth trying; BUNDLED are the repository's own files of that kind.
+# It runs in a subshell of its own (see start below): its exit status is its verdict.
 run() {
   name=$1 corpus=$2 max_len=$3
   shift 3
+  status=0
   exe=$fuzzbin/$name
   if [ ! -x "$exe" ]; then
     echo "fuzz: $name not built, skipped"
-    return
+    return 0
   fi
   work=$(mktemp -d "${TMPDIR:-/tmp}/mdem-$name.XXXXXX")
   mkdir -p "$work/corpus" "$findings/$name"
@@ -42,6 +48,11 @@ run() {
       status=1
     fi
   done
+  if [ "$seconds" -eq 0 ]; then  # libFuzzer would take -max_total_time=0 as "for ever"
+    echo "fuzz: $name regressions done, no fuzzing (0 s)"
+    rm -rf "$work"
+    return $status
+  fi
   dict=
   [ -f "$src/fuzz/$corpus.dict" ] && dict="-dict=$src/fuzz/$corpus.dict"
   log=$findings/$name/log.txt
@@ -64,11 +75,33 @@ run() {
     echo "fuzz: $name ok, ${runs:-?} inputs in $((end - start)) s"
   fi
   rm -rf "$work"
+  return $status
 }
 
-run fuzz_scenario scenario 4096 "$src"/scenarios/*.yaml "$src"/scenarios/paper/*.yaml "$src"/tests/data/*.yaml \
+# start HARNESS ...: run it in the background, first waiting for the oldest one when $jobs
+# are running. finish: wait for the oldest, print its lines, keep its verdict.
+running=   # " pid:harness" per harness still running, oldest first
+count=0
+start() {
+  [ "$count" -ge "$jobs" ] && finish
+  (run "$@") >"$logs/$1.out" 2>&1 &
+  running="$running $!:$1"
+  count=$((count + 1))
+}
+finish() {
+  oldest=${running# }
+  oldest=${oldest%% *}
+  running=${running#*"$oldest"}
+  count=$((count - 1))
+  wait "${oldest%%:*}" || status=1
+  cat "$logs/${oldest#*:}.out"
+}
+
+start fuzz_scenario scenario 4096 "$src"/scenarios/*.yaml "$src"/scenarios/paper/*.yaml "$src"/tests/data/*.yaml \
   "$src"/materials/*.yaml
-run fuzz_mix mix 4096 "$src"/materials/*.yaml "$src"/tests/data/*mix*.yaml
-run fuzz_at2 at2 8192 "$src"/records/data/*.AT2 "$src"/records/data/*.at2
-run fuzz_text_record text 8192 "$src"/records/data/*.dat "$src"/records/data/*.csv "$src"/records/data/*.txt
+start fuzz_mix mix 4096 "$src"/materials/*.yaml "$src"/tests/data/*mix*.yaml
+start fuzz_at2 at2 8192 "$src"/records/data/*.AT2 "$src"/records/data/*.at2
+start fuzz_text_record text 8192 "$src"/records/data/*.dat "$src"/records/data/*.csv "$src"/records/data/*.txt
+while [ "$count" -gt 0 ]; do finish; done
+rm -rf "$logs"
 exit $status
