@@ -1,5 +1,10 @@
-# Two set-up commands: `make demo` (the main job on bundled defaults) and `make test`.
-# Both install the Debian packages they need first (as root, non-interactive).
+# Two set-up commands: `make demo` (the main job on bundled defaults) and `make test` (what CI
+# runs, .ci/run). Both install the Debian packages they need first (as root, non-interactive).
+#   make test       the three steps below, in this order; the first failure stops it (≈ 12 min, 2 cores)
+#     test-fast       the Release tree build/ and its whole ctest (≈ 4 min); what developers run
+#     test-sanitized  the unit tests under ASan + UBSan in build-sanitize/, less the few labelled
+#                     slow_under_sanitizers in tests/CMakeLists.txt (≈ 7 min with the build)
+#     fuzz            each libFuzzer harness for FUZZ_SECONDS (60), FUZZ_JOBS (2) at a time (≈ 2 min)
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
@@ -8,7 +13,7 @@ DEBIAN_PACKAGES = build-essential cmake ninja-build pkg-config \
   libeigen3-dev libnlopt-cxx-dev libgsl-dev libyaml-cpp-dev libhdf5-dev hdf5-tools \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libcairo2-dev libplplot-dev plplot-driver-cairo
 
-.PHONY: deps configure build test demo bench clean
+.PHONY: deps configure build test test-fast demo bench clean
 
 # Installs only what is missing, so a second call costs a dpkg query and nothing more.
 deps:
@@ -25,7 +30,13 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+# One step after the other (also under make -j); variables given on the command line reach each.
+test:
+	$(MAKE) --no-print-directory test-fast
+	$(MAKE) --no-print-directory test-sanitized
+	$(MAKE) --no-print-directory fuzz
+
+test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
@@ -38,15 +49,21 @@ clean:
 	rm -rf $(BUILD)
 
 # --- Sanitizers and fuzzing (docs/robustness.md, "Fuzzing and sanitizers") ---------------
-# `make sanitize`: the whole tree built by clang with AddressSanitizer + UBSan (MDEM_FUZZ=ON),
-# and the unit tests run under them. `make fuzz`: the libFuzzer harnesses of that tree, each
-# for FUZZ_SECONDS on a copy of its seed corpus. Neither is part of `make test`.
+# The tree built a second time by clang with AddressSanitizer + UBSan (MDEM_FUZZ=ON) in
+# build-sanitize/. `make test-sanitized` (part of `make test`): only the unit-test executables,
+# the mdem binary and the fuzzers are built, and ctest leaves out the tests labelled
+# slow_under_sanitizers (the list and the reasons are in tests/CMakeLists.txt; they run in the
+# Release step). `make sanitize`: the whole tree and every unit test under the sanitizers,
+# slow ones included (≈ 20 min). `make fuzz` (part of `make test`): the saved regressions, then
+# each libFuzzer harness for FUZZ_SECONDS on a copy of its seed corpus, FUZZ_JOBS at a time.
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
-# Extra ctest arguments for the sanitized run, e.g. -E 'Calibrate\.' to leave out the slowest.
+FUZZ_JOBS ?= 2
+# Extra ctest arguments for the sanitized runs, e.g. -E 'Calibrate\.' to leave out more.
 SANITIZE_CTEST_ARGS ?=
 SANITIZE_PACKAGES = clang libclang-rt-14-dev libomp-14-dev
-# -O2 without -DNDEBUG, line tables for symbolized reports.
+# -O2 without -DNDEBUG, line tables for symbolized reports. (-O1 was measured: it builds no
+# faster, the time goes to the front end and the instrumentation, and the tests run ~7% slower.)
 SANITIZE_CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only" \
   -DMDEM_FUZZ=ON -DMDEM_BUILD_BENCH=OFF
@@ -54,7 +71,7 @@ SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:stric
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0
 
-.PHONY: sanitize-deps sanitize-configure sanitize fuzz
+.PHONY: sanitize-deps sanitize-configure sanitize test-sanitized fuzz
 
 sanitize-deps: deps
 	@missing=$$(for p in $(SANITIZE_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
@@ -71,6 +88,19 @@ sanitize: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
+# The fuzzers are built here too, so that `make fuzz` after it only runs them. A name in the
+# list of slow tests that matches no test (renamed, removed) stops the step: fix the list.
+test-sanitized: sanitize-configure
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target mdem_unit_tests mdem_fuzzers
+	@cd $(SANITIZE_BUILD) && ctest -N -L '^slow_under_sanitizers$$' | sed -n 's/^ *Test *#[0-9]*: //p' | sort >tests/slow_found.txt && \
+	  if sort tests/slow_under_sanitizers.txt | cmp -s - tests/slow_found.txt; then \
+	    echo "test-sanitized: left out (slow_under_sanitizers, tests/CMakeLists.txt):" $$(cat tests/slow_found.txt); \
+	  else \
+	    echo "test-sanitized: tests/CMakeLists.txt lists slow tests that do not exist:"; \
+	    sort tests/slow_under_sanitizers.txt | comm -23 - tests/slow_found.txt; exit 1; \
+	  fi
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -LE '^slow_under_sanitizers$$' $(SANITIZE_CTEST_ARGS)
+
 fuzz: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target mdem_fuzzers
-	$(SANITIZE_ENV) fuzz/run_fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+	$(SANITIZE_ENV) fuzz/run_fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS) $(FUZZ_JOBS)
