@@ -34,28 +34,31 @@ endforeach()
 # Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
 # `slow_under_sanitizers`; the sanitized step of `make test` leaves them out
 # (ctest -LE slow_under_sanitizers), the Release step and `make sanitize` run them.
-# Only long runs belong here; each is many times slower under ASan than in Release, and the
-# code they exercise also runs sanitized in shorter tests. Times: Release / sanitized (-O2,
-# ctest -j 2 on the 2-core development machine under load; docs/robustness.md, "Cost").
+# Only long runs belong here: each is 4 to 20 times slower under the sanitizers than in
+# Release. Most of the code they exercise runs sanitized in shorter tests too; what does not
+# (a whole calibration fit, `mdem calibrate`, a run killed or signalled mid-run) is sanitized
+# only by `make sanitize`, which runs everything. Times: Release /
+# sanitized (-O2), ctest -j 2 on the 2-core development machine when quiet; a busy one takes
+# longer (docs/robustness.md, "Tests left out under the sanitizers").
 set(MDEM_SLOW_UNDER_SANITIZERS
-  # A calibration fit (up to 12 evaluations of the virtual lab tests): 36 s / 173 s, and more
-  # than its 600 s timeout on a busier machine.
+  # A calibration fit, up to 12 evaluations of the virtual lab tests: 28 s / 117 s, and more
+  # than its 600 s timeout on a busy machine.
   Calibrate.RecoversKnownMicroParameters
-  # A one-evaluation fit on two seeds that also finds the reachable range: 10 s / 54 s.
+  # A one-evaluation fit on two seeds that also finds the reachable range: 10 s / 86 s.
   Calibrate.SaysPlainlyWhenTheRatioIsOutOfReach
-  # `mdem calibrate` end to end on a tiny mix: 22 s / 102 s.
+  # `mdem calibrate` end to end on a tiny mix: 10 s / 112 s.
   CalibrateCommand.WritesMaterialAndCurves
-  # Compression and tension to the peak on three specimens, twice: 28 s / 222 s.
+  # Compression and tension to the peak on three specimens, twice: 18 s / 237 s.
   VirtualTest.HalvingTheLoadingRateChangesThePeakByLessThanTwoPercent
-  # 100 000 steps of a 1000-disc lattice: 10 s / 140 s.
+  # 100 000 steps of a 1000-disc lattice: 6 s / 121 s.
   Energy.ConservedWithoutDamping
-  # The paper's scenarios, run until they crack: 55 s / 542 s, 11 s / 72 s, 2.4 s / 21 s.
-  # (PaperScenarios.EveryBundledScenarioRunsShortened stays in: 1.7 s / 8 s.)
+  # The paper's scenarios, run until they crack: 36 s / 395 s, 4 s / 40 s, 1 s / 12 s (21 s
+  # busy). PaperScenarios.EveryBundledScenarioRunsShortened stays in: 1.7 s / 6 s.
   PaperScenarios.Fig10CracksConcentrateAtRebarCutOff
   PaperScenarios.Fig5FrameCracksAtColumnFeetBeforeBeamJoints
   PaperScenarios.Fig4CompressionCracksParallelToLoadMostlyByTension
   # `mdem run`s long enough to be killed or to fill a disk part way, then resumed:
-  # 13 s / 87 s, 5.7 s / 70 s, 5.4 s / 46 s. (The other Resume.* and Checkpoint.* tests stay in.)
+  # 7 s / 48 s, 3 s / 24 s, 3 s / 24 s. (The other Resume.* and Checkpoint.* tests stay in.)
   Resume.KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval
   Resume.SigtermMidRunLeavesAResumableFile
   Resume.FullDiskStopsTheRunAndKeepsTheLastCheckpoint
