@@ -1,9 +1,9 @@
 # Two set-up commands: `make demo` (the main job on bundled defaults) and `make test` (what CI
 # runs, .ci/run). Both install the Debian packages they need first (as root, non-interactive).
-#   make test       the three steps below, in this order; the first failure stops it (≈ 12 min, 2 cores)
+#   make test       the three steps below, in this order; the first failure stops it (≈ 11 min, 2 cores)
 #     test-fast       the Release tree build/ and its whole ctest (≈ 4 min); what developers run
 #     test-sanitized  the unit tests under ASan + UBSan in build-sanitize/, less the few labelled
-#                     slow_under_sanitizers in tests/CMakeLists.txt (≈ 7 min with the build)
+#                     slow_under_sanitizers in tests/CMakeLists.txt (≈ 4.5 min with the build)
 #     fuzz            each libFuzzer harness for FUZZ_SECONDS (60), FUZZ_JOBS (2) at a time (≈ 2 min)
 BUILD ?= build
 JOBS  ?= $(shell nproc)
@@ -54,7 +54,7 @@ clean:
 # the mdem binary and the fuzzers are built, and ctest leaves out the tests labelled
 # slow_under_sanitizers (the list and the reasons are in tests/CMakeLists.txt; they run in the
 # Release step). `make sanitize`: the whole tree and every unit test under the sanitizers,
-# slow ones included (≈ 20 min). `make fuzz` (part of `make test`): the saved regressions, then
+# slow ones included (≈ 17–22 min). `make fuzz` (part of `make test`): the saved regressions, then
 # each libFuzzer harness for FUZZ_SECONDS on a copy of its seed corpus, FUZZ_JOBS at a time.
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
@@ -63,7 +63,7 @@ FUZZ_JOBS ?= 2
 SANITIZE_CTEST_ARGS ?=
 SANITIZE_PACKAGES = clang libclang-rt-14-dev libomp-14-dev
 # -O2 without -DNDEBUG, line tables for symbolized reports. (-O1 was measured: it builds no
-# faster, the time goes to the front end and the instrumentation, and the tests run ~7% slower.)
+# faster, the time goes to the front end and the instrumentation, and the tests ran 7% slower.)
 SANITIZE_CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only" \
   -DMDEM_FUZZ=ON -DMDEM_BUILD_BENCH=OFF
