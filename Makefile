@@ -1,9 +1,9 @@
 # Two set-up commands: `make demo` (the main job on bundled defaults) and `make test` (what CI
 # runs, .ci/run). Both install the Debian packages they need first (as root, non-interactive).
-#   make test       the three steps below, in this order; the first failure stops it (≈ 11 min, 2 cores)
+#   make test       the three steps below, in this order; the first failure stops it (9–11 min, 2 cores)
 #     test-fast       the Release tree build/ and its whole ctest (≈ 4 min); what developers run
 #     test-sanitized  the unit tests under ASan + UBSan in build-sanitize/, less the few labelled
-#                     slow_under_sanitizers in tests/CMakeLists.txt (≈ 4.5 min with the build)
+#                     slow_under_sanitizers in tests/CMakeLists.txt (≈ 4 min with the build)
 #     fuzz            each libFuzzer harness for FUZZ_SECONDS (60), FUZZ_JOBS (2) at a time (≈ 2 min)
 BUILD ?= build
 JOBS  ?= $(shell nproc)
