@@ -1,5 +1,8 @@
 # GoogleTest suite; tests/<folder>/ mirrors the library folders. Each test_*.cpp in a
-# folder becomes part of that folder's test executable.
+# folder becomes part of that folder's test executable. `mdem_unit_tests` builds all of them
+# (and the mdem binary the app tests run), nothing else: the sanitized step of `make test`
+# builds that and the fuzzers only.
+add_custom_target(mdem_unit_tests)
 function(mdem_folder_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
@@ -13,6 +16,7 @@ function(mdem_folder_tests folder)
     add_dependencies(${target} mdem)
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_dependencies(mdem_unit_tests ${target})
 endfunction()
 
 mdem_folder_tests(solver mdem_solver ${HDF5_C_LIBRARIES})
@@ -26,3 +30,44 @@ foreach(t mdem_tests_solver mdem_tests_reports)
     target_include_directories(${t} PRIVATE ${HDF5_C_INCLUDE_DIRS})
   endif()
 endforeach()
+
+# Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
+# `slow_under_sanitizers`; the sanitized step of `make test` leaves them out
+# (ctest -LE slow_under_sanitizers), the Release step and `make sanitize` run them.
+# Only long runs belong here: each is 4 to 20 times slower under the sanitizers than in
+# Release. Most of the code they exercise runs sanitized in shorter tests too; what does not
+# (a whole calibration fit, `mdem calibrate`, a run killed or signalled mid-run) is sanitized
+# only by `make sanitize`, which runs everything. Times: Release /
+# sanitized (-O2), ctest -j 2 on the 2-core development machine when quiet; a busy one takes
+# longer (docs/robustness.md, "Tests left out under the sanitizers").
+set(MDEM_SLOW_UNDER_SANITIZERS
+  # A calibration fit, up to 12 evaluations of the virtual lab tests: 28 s / 117 s, and more
+  # than its 600 s timeout on a busy machine.
+  Calibrate.RecoversKnownMicroParameters
+  # A one-evaluation fit on two seeds that also finds the reachable range: 10 s / 86 s.
+  Calibrate.SaysPlainlyWhenTheRatioIsOutOfReach
+  # `mdem calibrate` end to end on a tiny mix: 10 s / 112 s.
+  CalibrateCommand.WritesMaterialAndCurves
+  # Compression and tension to the peak on three specimens, twice: 18 s / 237 s.
+  VirtualTest.HalvingTheLoadingRateChangesThePeakByLessThanTwoPercent
+  # 100 000 steps of a 1000-disc lattice: 6 s / 121 s.
+  Energy.ConservedWithoutDamping
+  # The paper's scenarios, run until they crack: 36 s / 395 s, 4 s / 40 s, 1 s / 12 s (21 s
+  # busy). PaperScenarios.EveryBundledScenarioRunsShortened stays in: 1.7 s / 6 s.
+  PaperScenarios.Fig10CracksConcentrateAtRebarCutOff
+  PaperScenarios.Fig5FrameCracksAtColumnFeetBeforeBeamJoints
+  PaperScenarios.Fig4CompressionCracksParallelToLoadMostlyByTension
+  # `mdem run`s long enough to be killed or to fill a disk part way, then resumed:
+  # 7 s / 48 s, 3 s / 24 s, 3 s / 24 s. (The other Resume.* and Checkpoint.* tests stay in.)
+  Resume.KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval
+  Resume.SigtermMidRunLeavesAResumableFile
+  Resume.FullDiskStopsTheRunAndKeepsTheLastCheckpoint
+)
+# The tests only exist once gtest_discover_tests has listed them, at ctest time, so the label
+# is set by a file ctest includes after the discovered tests. A name that matches no test is
+# ignored there; the Makefile checks the count against slow_under_sanitizers.txt.
+string(REPLACE ";" "\n" names_lines "${MDEM_SLOW_UNDER_SANITIZERS}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.txt "${names_lines}\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.cmake
+  "set_tests_properties(${MDEM_SLOW_UNDER_SANITIZERS} PROPERTIES LABELS slow_under_sanitizers)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.cmake)
