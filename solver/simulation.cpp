@@ -40,6 +40,7 @@ void Simulation::Impl::setup() {
   const std::size_t n = a.size();
   const double t = a.thickness;
   threads = std::max(1, model.settings.threads);
+  shares.reset(static_cast<int64_t>(n), threads);
   gravity = model.loads.gravity;
   damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
 
@@ -257,15 +258,20 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
   double worst = 0.0;  // largest step_fraction after the second half kick
   const int64_t broken_before = break_count.load(std::memory_order_relaxed);
 
-  // Dynamic schedules: every pair writes only its own result and every disc sums its own
-  // pairs in a fixed order, so who computes what cannot change a bit, and a core that runs
-  // slower (measured 40% on the 2-core VM, docs/performance.md) takes fewer chunks.
-#pragma omp parallel num_threads(threads)
+  // Each thread takes the pairs whose i is in its share of the discs (thread_shares.hpp), then
+  // gathers those discs; who computes what cannot change a bit of the result.
+#pragma omp parallel num_threads(threads) reduction(+ : touching) reduction(max : worst)
   {
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    const auto [begin, end] = shares.share(thread, team);
+    double started = omp_get_wtime();
+    const auto first_pair = [&](int64_t k) {  // pairs are sorted by i
+      return std::lower_bound(c.i.begin(), c.i.end(), static_cast<int32_t>(k)) - c.i.begin();
+    };
+    const int64_t q_end = end == n ? np : first_pair(end);
     // Each Verlet pair: its pore-spring (eq. 3–7, rotation included) if it has one, and its
     // element spring while the discs overlap (Coulomb slip), with their dashpots.
-#pragma omp for schedule(dynamic, 2048) reduction(+ : touching)
-    for (int64_t q = 0; q < np; ++q) {
+    for (int64_t q = first_pair(begin); q < q_end; ++q) {
       const Kinematics& ki = K[c.i[q]];
       const Kinematics& kj = K[c.j[q]];
       const int32_t bond = c.bond[q];
@@ -328,14 +334,16 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
       F[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
     }
 
+    shares.add_busy(thread, team, omp_get_wtime() - started);
+#pragma omp barrier
+    started = omp_get_wtime();
     // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
     const double shrink = 1.0 / (1.0 + 0.5 * h * damping_c);
     const double g = gravity_at(time);
     const bool body = model.loads.ground.apply == MotionApply::body;
     const double ax = body ? -ground_acc_x(time) : 0.0;
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
-#pragma omp for schedule(dynamic, 1024) reduction(max : worst)
-    for (int64_t k = 0; k < n; ++k) {
+    for (int64_t k = begin; k < end; ++k) {
       // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
       double fx = 0.0, fz = 0.0, fs = 0.0;
       for (int64_t e = pair_inc.offset[k]; e < pair_inc.offset[k + 1]; ++e) {
@@ -362,6 +370,7 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
         worst = std::max(worst, step_fraction(k));
       }
     }
+    shares.add_busy(thread, team, omp_get_wtime() - started);
   }
   interactions += static_cast<double>(m + touching);  // pore-springs + element springs
 
@@ -421,25 +430,30 @@ bool Simulation::step() {
   if (!s.instability.empty()) return false;
   Discs& d = s.d;
   const double h = s.dt;
-  const int64_t n = static_cast<int64_t>(d.size());
   const double c = s.damping_c;
   const double half_skin = std::max(0.0, 0.5 * s.skin - s.ref_rounding);
   const double half_skin2 = half_skin * half_skin;
   int moved_far = 0;
 
   // Half kick and drift of the free discs (velocity Verlet = central difference, eq. 1–2).
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(s.threads) reduction(max : moved_far)
-  for (int64_t k = 0; k < n; ++k) {
-    if (d.support[k] != 0) continue;
-    Kinematics& q = d.kin[k];
-    q.vx += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * q.vx);
-    q.vz += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * q.vz);
-    q.omega += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * q.omega);
-    q.x += h * q.vx;
-    q.z += h * q.vz;
-    d.phi[k] += h * q.omega;
-    const double ex = q.x - d.x_ref[k], ez = q.z - d.z_ref[k];
-    if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+#pragma omp parallel num_threads(s.threads) reduction(max : moved_far)
+  {
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    const auto [begin, end] = s.shares.share(thread, team);
+    const double started = omp_get_wtime();
+    for (int64_t k = begin; k < end; ++k) {
+      if (d.support[k] != 0) continue;
+      Kinematics& q = d.kin[k];
+      q.vx += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * q.vx);
+      q.vz += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * q.vz);
+      q.omega += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * q.omega);
+      q.x += h * q.vx;
+      q.z += h * q.vz;
+      d.phi[k] += h * q.omega;
+      const double ex = q.x - d.x_ref[k], ez = q.z - d.z_ref[k];
+      if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+    }
+    s.shares.add_busy(thread, team, omp_get_wtime() - started);
   }
   s.prescribe_supports(s.time, s.time + h);
   s.time = static_cast<double>(s.steps + 1) * h;  // no round-off accumulation over 10⁶ steps
@@ -453,6 +467,7 @@ bool Simulation::step() {
   if (moved_far) s.rebuild_contacts();
 
   const double worst = s.compute_forces(true);  // and the second half kick
+  s.shares.after_step();
   return s.watchdog(worst);
 }
 

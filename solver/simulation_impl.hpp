@@ -8,6 +8,7 @@
 
 #include "solver/neighbours.hpp"
 #include "solver/simulation.hpp"
+#include "solver/thread_shares.hpp"
 
 namespace mdem::solver {
 
@@ -26,6 +27,7 @@ struct Simulation::Impl {
   int64_t steps = 0, rebuilds = 0;
   double interactions = 0.0;  // running sum of bonds + touching contacts per step
   int threads = 1;
+  ThreadShares shares;  // each thread's discs in the step's loops
   double gravity = 0.0, damping_c = 0.0;
   std::vector<CrackEvent> cracks;
   std::vector<std::array<int64_t, 2>> division_cracks;
