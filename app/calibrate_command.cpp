@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@
 #include "app/mix_file.hpp"
 #include "calibrate/calibrate.hpp"
 #include "calibrate/curves.hpp"
+#include "calibrate/journal.hpp"
 #include "mdem/input_error.hpp"
 
 namespace mdem::app {
@@ -41,7 +43,9 @@ void summary(std::ostream& o, const calibrate::Calibration& c, int threads, cons
   const calibrate::Measured& m = c.measured;
   o << (mix.name.empty() ? std::string("mix") : mix.name) << ": " << (c.reached ? "targets met" : "targets NOT met")
     << line(" in %.1f s (%.0f strength evaluations, ", c.wall_time, c.evaluations) << c.simulations
-    << " virtual tests, " << threads << (threads == 1 ? " thread)\n" : " threads)\n");
+    << " virtual tests";
+  if (c.recalled > 0) o << ", " << c.recalled << " of them recalled from the journal";
+  o << ", " << threads << (threads == 1 ? " thread)\n" : " threads)\n");
   o << "                        target        measured (mean ± sd over " << c.tests.size() << " seeds)\n";
   auto rel = [](double v, double t) { return t > 0.0 ? line("   (%+.1f%%)", 100.0 * (v / t - 1.0)) : std::string(); };
   o << line("  Young's modulus       %7.2f GPa   %7.2f ± %.2f GPa", mix.youngs_modulus / 1e9, m.youngs_modulus.mean / 1e9,
@@ -98,6 +102,20 @@ int calibrate_command(const CalibrateArgs& args) {
   if (!folder.empty() && !std::filesystem::is_directory(folder))
     throw InputError("-o " + args.output + ": the folder " + folder + " does not exist");
 
+  // Finished virtual tests go to NAME.journal as they end; a rerun after an interruption
+  // recalls them and goes on from there. Removed once the calibration is written.
+  const std::string journal_path = stem + ".journal";
+  std::unique_ptr<calibrate::LabJournal> journal;
+  try {
+    journal = std::make_unique<calibrate::LabJournal>(journal_path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  if (journal->loaded() > 0)
+    std::fprintf(stderr, "resuming: %zu finished virtual tests in %s are recalled, not run again\n", journal->loaded(),
+                 journal_path.c_str());
+  options.journal = journal.get();
+
   calibrate::Calibration c;
   try {
     c = calibrate::calibrate(mix, options);
@@ -122,6 +140,9 @@ int calibrate_command(const CalibrateArgs& args) {
       c, run,
       {std::filesystem::path(csv).filename().string(), std::filesystem::path(h5).filename().string()});
   write_material_file(args.output, file);
+  journal.reset();
+  std::error_code ignored;
+  std::filesystem::remove(journal_path, ignored);
   summary(std::cout, c, options.threads, {args.output, csv, h5});
   return !c.reached && args.strict ? 1 : 0;
 }

@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "calibrate/fit.hpp"
+#include "calibrate/journal.hpp"
 
 namespace mdem::calibrate {
 
@@ -84,7 +85,7 @@ bool tension_only(const Mix& mix) { return !(mix.compressive_strength > 0.0); }
 // One quasi-static test: the platens reach the peak after `transits` bar-wave transits; when the
 // peak comes much earlier than expected, the test is repeated at a rate set by the peak it found.
 LabResult quasi_static(const LabSpecimen& s, const solver::Material& m, LabTestKind kind, double expected_peak_strain,
-                       double vbar, double transits, int* simulations) {
+                       double vbar, double transits, int* simulations, LabJournal* journal) {
   LabSettings ls;
   double expected = expected_peak_strain;
   LabResult r;
@@ -92,7 +93,7 @@ LabResult quasi_static(const LabSpecimen& s, const solver::Material& m, LabTestK
     ls.strain_rate = quasi_static_strain_rate(expected, s.height, vbar, transits);
     ls.max_strain = 10.0 * expected;
     ls.sample_strain = expected / 500.0;
-    r = run_lab_test(s, m, kind, ls);
+    r = run_or_recall(journal, s, m, kind, ls);
     ++*simulations;
     if (!r.failure.empty()) break;
     if (!r.peak_passed) {
@@ -107,14 +108,15 @@ LabResult quasi_static(const LabSpecimen& s, const solver::Material& m, LabTestK
 }
 
 // Elastic test: unbreakable bonds, compression to `strain`.
-LabResult elastic_test(const LabSpecimen& s, solver::Material m, double strain, double vbar, double transits) {
+LabResult elastic_test(const LabSpecimen& s, solver::Material m, double strain, double vbar, double transits,
+                       LabJournal* journal) {
   m.beta = 2.0;
   m.cohesion = 1e30;
   LabSettings ls;
   ls.strain_rate = quasi_static_strain_rate(strain, s.height, vbar, transits);
   ls.max_strain = strain;
   ls.sample_strain = strain / 100.0;
-  return run_lab_test(s, m, LabTestKind::compression, ls);
+  return run_or_recall(journal, s, m, LabTestKind::compression, ls);
 }
 
 Measured measure(const std::vector<SeedTests>& tests, const Mix& mix) {
@@ -277,7 +279,7 @@ ElasticStage Calibrator::elastic_stage(double alpha, Point& p) {
     std::vector<LabResult> res(specimens_.size());
     parallel_for(static_cast<int64_t>(specimens_.size()), options_.threads, [&](int64_t k) {
       const auto i = static_cast<std::size_t>(k);
-      res[i] = elastic_test(specimens_[i], m, strain, vbar_, options_.transits_elastic);
+      res[i] = elastic_test(specimens_[i], m, strain, vbar_, options_.transits_elastic, options_.journal);
     });
     simulations_ += static_cast<int>(res.size());
     std::vector<double> nus, Es;
@@ -594,6 +596,7 @@ Calibration Calibrator::run() {
   finish(final_point, ev, stage);
   out_.evaluations = evaluations_;
   out_.simulations = simulations_;
+  out_.recalled = options_.journal ? options_.journal->recalled() : 0;
   out_.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out_;
 }
@@ -616,8 +619,9 @@ Evaluation evaluate(const std::vector<LabSpecimen>& specimens, const solver::Mat
     const auto i = static_cast<std::size_t>(k / 2);
     SeedTests& t = e.tests[i];
     int* s = &sims[static_cast<std::size_t>(k)];
-    if (k % 2 == 1) t.tension = quasi_static(specimens[i], material, LabTestKind::tension, eps_t, vbar, tt, s);
-    else if (!t_only) t.compression = quasi_static(specimens[i], material, LabTestKind::compression, eps_c, vbar, tc, s);
+    if (k % 2 == 1) t.tension = quasi_static(specimens[i], material, LabTestKind::tension, eps_t, vbar, tt, s, options.journal);
+    else if (!t_only) t.compression =
+        quasi_static(specimens[i], material, LabTestKind::compression, eps_c, vbar, tc, s, options.journal);
   });
   for (std::size_t i = 0; i < specimens.size(); ++i) e.tests[i].seed = specimens[i].seed;
   for (int s : sims) e.simulations += s;

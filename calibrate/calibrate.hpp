@@ -14,6 +14,10 @@
 #include "solver/material.hpp"
 
 namespace mdem::calibrate {
+class LabJournal;
+}
+
+namespace mdem::calibrate {
 
 // What the fit should honour when f'c/f_t is out of reach: both (least squares in log error),
 // or one strength exactly and the other as near as the model allows.
@@ -63,6 +67,8 @@ struct CalibrationOptions {
   bool rate_check = true;            // re-run every seed at half the rate and report the peak change
   double start_cohesion_ratio = 0.0; // NLopt's start for κ; 0: interpolated between the probes
   std::function<void(const std::string&)> progress;  // one line per stage / evaluation
+  // Finished virtual tests are journalled here and recalled on a rerun (journal.hpp); may be null.
+  LabJournal* journal = nullptr;
 };
 
 struct Stats {
@@ -115,6 +121,7 @@ struct Calibration {
   int evaluations = 0;              // strength evaluations (each: all seeds, both tests) incl. probes
   int fit_evaluations = 0;          // of which NLopt's
   int simulations = 0;              // virtual tests run in all
+  int64_t recalled = 0;             // of which recalled from the journal of an interrupted run
   double wall_time = 0.0;           // [s]
   double objective = 0.0;           // final sum of squared log errors
   bool reached = false;             // all targets within tolerance

@@ -188,6 +188,7 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   EXPECT_EQ(m.curves, (std::vector<std::string>{"tiny.curves.csv", "tiny.curves.h5"}));
   EXPECT_TRUE(fs::exists(dir / "tiny.curves.csv"));
   EXPECT_TRUE(fs::exists(dir / "tiny.curves.h5"));
+  EXPECT_FALSE(fs::exists(dir / "tiny.journal")) << "the journal of finished tests goes once the calibration is written";
   std::ifstream csv(dir / "tiny.curves.csv");
   std::string header;
   std::getline(csv, header);
