@@ -9,23 +9,15 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/fnv1a.hpp"
+
 namespace mdem::calibrate {
 
 namespace {
 
 constexpr char kMagic[8] = {'M', 'D', 'E', 'M', 'J', 'R', 'N', '1'};
 
-struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) { h ^= c[k]; h *= 1099511628211ull; }
-  }
-  template <typename T>
-  void value(const T& v) { static_assert(std::is_trivially_copyable_v<T>); bytes(&v, sizeof v); }
-  template <typename T>
-  void array(const std::vector<T>& v) { value(static_cast<uint64_t>(v.size())); bytes(v.data(), v.size() * sizeof(T)); }
-};
+using Fnv = solver::Fnv1a;
 
 class Writer {
  public:

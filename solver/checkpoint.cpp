@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "mdem/input_error.hpp"
+#include "solver/fnv1a.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/run.hpp"
 #include "solver/simulation_impl.hpp"
@@ -35,20 +36,7 @@ const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 static_assert(sizeof(PairForce) == 3 * sizeof(double) && std::is_trivially_copyable_v<PairForce>);
 
-
-// FNV-1a, 64 bit: simple, no dependency, and any changed byte changes it.
-struct Hasher {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) { h ^= c[k]; h *= 1099511628211ull; }
-  }
-  template <typename T>
-  void value(const T& v) { static_assert(std::is_trivially_copyable_v<T>); bytes(&v, sizeof v); }
-  template <typename T>
-  void array(const std::vector<T>& v) { value(static_cast<uint64_t>(v.size())); bytes(v.data(), v.size() * sizeof(T)); }
-  void text(const std::string& s) { value(static_cast<uint64_t>(s.size())); bytes(s.data(), s.size()); }
-};
+using Hasher = Fnv1a;
 
 template <typename To, typename From>
 std::vector<To> flatten(const std::vector<From>& v) {

@@ -6,31 +6,11 @@
 #include <cstdio>
 
 #include "calibrate/calibrate.hpp"
+#include "small_mix.hpp"
 
 namespace mc = mdem::calibrate;
 
-namespace {
-
-// Small specimens (about 100 discs): seconds per calibration. One seed's f'c jumps by a few
-// percent where its crack path branches as κ changes; over six seeds f'c/f_t rises with κ with
-// bumps of about 2% (measured on κ = 2.2 ... 3.1 in steps of 5%).
-mc::Mix small_mix() {
-  mc::Mix mix;
-  mix.name = "small";
-  mix.youngs_modulus = 33e9;
-  mix.poisson_ratio = 0.2;
-  mix.density = 2400.0;
-  mix.compressive_strength = 30e6;
-  mix.tensile_strength = 2.9e6;
-  mix.specimen.width = 0.040;
-  mix.specimen.height = 0.080;
-  mix.specimen.sizes = mdem::structures::SizeDistribution::uniform(0.004, 0.008);
-  mix.seeds = {1, 2, 3, 4, 5, 6};
-  mix.alpha = 1.5;
-  return mix;
-}
-
-}  // namespace
+using mdem::test::small_mix;
 
 TEST(Eurocode, MeanTensileStrength) {
   // C30/37: f_cm = 38 MPa, f_ck = 30 MPa, f_ctm = 0.30·30^(2/3) = 2.896 MPa (EN 1992-1-1 table 3.1: 2.9).

@@ -9,26 +9,14 @@
 
 #include "calibrate/calibrate.hpp"
 #include "calibrate/journal.hpp"
+#include "small_mix.hpp"
 
 namespace mc = mdem::calibrate;
 namespace fs = std::filesystem;
 
 namespace {
 
-mc::Mix two_seed_mix() {  // as tests/calibrate/test_calibrate.cpp: ~100 discs per specimen
-  mc::Mix mix;
-  mix.youngs_modulus = 33e9;
-  mix.poisson_ratio = 0.2;
-  mix.density = 2400.0;
-  mix.compressive_strength = 30e6;
-  mix.tensile_strength = 2.9e6;
-  mix.specimen.width = 0.040;
-  mix.specimen.height = 0.080;
-  mix.specimen.sizes = mdem::structures::SizeDistribution::uniform(0.004, 0.008);
-  mix.seeds = {1, 2};
-  mix.alpha = 1.5;
-  return mix;
-}
+mc::Mix two_seed_mix() { return mdem::test::small_mix({1, 2}); }
 
 void expect_same(const mc::Evaluation& a, const mc::Evaluation& b) {
   ASSERT_EQ(a.tests.size(), b.tests.size());
