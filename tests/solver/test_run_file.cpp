@@ -99,15 +99,20 @@ TEST(RunFile, HoldsEveryContractDatasetWithItsShape) {
 }
 
 TEST(RunFile, SameResultForOneAndTwoThreads) {
+  // Three threads on two cores as well: their measured speeds differ wildly, so the shares of
+  // the discs move (solver/thread_shares.hpp) while the run goes on; the result must not.
   const std::string one = run_to("mdem_threads1.h5", 1);
   const std::string two = run_to("mdem_threads2.h5", 2);
+  const std::string three = run_to("mdem_threads3.h5", 3);
   int compared = 0;
   for (const auto& name : fixtures::kContractDatasets) {
     const auto a = fixtures::read_dataset(one, name);
     const auto b = fixtures::read_dataset(two, name);
-    ASSERT_TRUE(a.exists && b.exists) << name;
+    const auto c = fixtures::read_dataset(three, name);
+    ASSERT_TRUE(a.exists && b.exists && c.exists) << name;
     EXPECT_EQ(a.dims, b.dims) << name;
     EXPECT_TRUE(a.bytes == b.bytes) << name << " differs between 1 and 2 threads";
+    EXPECT_TRUE(a.bytes == c.bytes) << name << " differs between 1 and 3 threads";
     compared += a.bytes.empty() ? 0 : 1;
   }
   EXPECT_GT(compared, 30);
