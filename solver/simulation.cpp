@@ -189,7 +189,7 @@ void Simulation::Impl::rebuild_contacts() {
       ++p;
     }
   }
-  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, new_shear);
+  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, old_shear);
   for (auto* v : {&c.i, &c.j, &c.bond}) { v->reserve(np); v->resize(np); }
   c.shear_force.reserve(np); c.shear_force.resize(np);
   std::size_t p = 0, o = 0;
@@ -205,7 +205,7 @@ void Simulation::Impl::rebuild_contacts() {
     while (o < old_i.size() && before(old_i[o], old_j[o], i, j)) ++o;
     const bool kept = o < old_i.size() && old_i[o] == i && old_j[o] == j;
     c.i[k] = i; c.j[k] = j; c.bond[k] = bond;
-    c.shear_force[k] = kept ? new_shear[o] : 0.0;
+    c.shear_force[k] = kept ? old_shear[o] : 0.0;
   }
   c.params.reserve(np); c.params.resize(np);
   for (std::size_t k = 0; k < np; ++k) c.params[k] = table.index(d.division[c.i[k]], d.division[c.j[k]]);

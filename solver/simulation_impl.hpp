@@ -41,8 +41,9 @@ struct Simulation::Impl {
   double width0 = 1.0;
   double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
   // Scratch for neighbour rebuilds (kept to avoid reallocation).
+  // new_i/new_j: the pairs within reach; old_*: the previous list while the new one is merged.
   std::vector<int32_t> new_i, new_j, old_i, old_j;
-  std::vector<double> new_shear;
+  std::vector<double> old_shear;
 
   void setup();
   void create_bonds();
