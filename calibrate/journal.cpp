@@ -124,19 +124,13 @@ LabJournal::LabJournal(std::string path) : path_(std::move(path)) {
     }
   }
   loaded_ = tests_.size();
-  // Keep the verified part and append after it (a torn tail is cut off).
-  if (data.empty()) {
-    file_ = std::fopen(path_.c_str(), "wb");
-    if (file_) std::fwrite(kMagic, 1, sizeof kMagic, file_);
+  // Append after the verified part; a torn or damaged tail is cut off by rewriting what was good.
+  if (!data.empty() && good == data.size()) {
+    file_ = std::fopen(path_.c_str(), "ab");
   } else {
-    file_ = std::fopen(path_.c_str(), "r+b");
-    if (file_ && good < data.size()) {
-      std::fclose(file_);
-      file_ = std::fopen(path_.c_str(), "wb");
-      if (file_) std::fwrite(data.data(), 1, good, file_);
-    } else if (file_) {
-      std::fseek(file_, 0, SEEK_END);
-    }
+    file_ = std::fopen(path_.c_str(), "wb");
+    if (file_ && data.empty()) std::fwrite(kMagic, 1, sizeof kMagic, file_);
+    else if (file_) std::fwrite(data.data(), 1, good, file_);
   }
   if (!file_ || std::fflush(file_) != 0) throw std::runtime_error(path_ + ": cannot write the calibration journal");
 }

@@ -27,6 +27,13 @@ namespace mdem::solver {
 
 namespace {
 
+// Resizes to n with capacity n when it has to grow (resize alone may allocate up to twice that).
+template <typename T>
+void resize_exact(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  v.resize(n);
+}
+
 int group_named(const Assembly& a, const std::string& name) {
   for (std::size_t k = 0; k < a.support_names.size(); ++k)
     if (a.support_names[k] == name) return static_cast<int>(k + 1);
@@ -177,40 +184,40 @@ void Simulation::Impl::rebuild_contacts() {
   }
   new_i.resize(w); new_j.resize(w);
   // Union with the bonds into c's arrays; the old list is read from the scratch it is swapped
-  // into. Counted first so that the arrays are sized exactly (no growth slack per pair).
+  // into. Walked twice: once to count, so that the arrays are sized exactly (no growth slack
+  // per pair), once to fill.
   auto before = [](int32_t ai, int32_t aj, int32_t bi, int32_t bj) { return ai < bi || (ai == bi && aj < bj); };
-  const auto nb = static_cast<int32_t>(b.size());
+  auto union_with_bonds = [&](auto&& emit) {  // emit(i, j, bond or −1), in (i, j) order
+    const auto nb = static_cast<int32_t>(b.size());
+    std::size_t p = 0;
+    int32_t q = 0;
+    while (p < w || q < nb) {
+      if (q < nb && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
+        if (p < w && new_i[p] == b.i[q] && new_j[p] == b.j[q]) ++p;  // within reach as well: one pair
+        emit(b.i[q], b.j[q], q);
+        ++q;
+      } else {
+        emit(new_i[p], new_j[p], -1);
+        ++p;
+      }
+    }
+  };
   std::size_t np = 0;
-  for (std::size_t p = 0, q = 0; p < w || q < b.size(); ++np) {
-    if (q < b.size() && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
-      if (p < w && new_i[p] == b.i[q] && new_j[p] == b.j[q]) ++p;
-      ++q;
-    } else {
-      ++p;
-    }
-  }
+  union_with_bonds([&](int32_t, int32_t, int32_t) { ++np; });
   std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, old_shear);
-  for (auto* v : {&c.i, &c.j, &c.bond}) { v->reserve(np); v->resize(np); }
-  c.shear_force.reserve(np); c.shear_force.resize(np);
-  std::size_t p = 0, o = 0;
-  int32_t q = 0;
-  for (std::size_t k = 0; k < np; ++k) {
-    int32_t i, j, bond = -1;
-    if (q < nb && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
-      i = b.i[q]; j = b.j[q]; bond = q++;
-      if (p < w && new_i[p] == i && new_j[p] == j) ++p;  // within reach as well: one pair
-    } else {
-      i = new_i[p]; j = new_j[p]; ++p;
-    }
+  resize_exact(c.i, np); resize_exact(c.j, np); resize_exact(c.bond, np); resize_exact(c.shear_force, np);
+  std::size_t k = 0, o = 0;
+  union_with_bonds([&](int32_t i, int32_t j, int32_t bond) {
     while (o < old_i.size() && before(old_i[o], old_j[o], i, j)) ++o;
     const bool kept = o < old_i.size() && old_i[o] == i && old_j[o] == j;
     c.i[k] = i; c.j[k] = j; c.bond[k] = bond;
     c.shear_force[k] = kept ? old_shear[o] : 0.0;
-  }
-  c.params.reserve(np); c.params.resize(np);
-  for (std::size_t k = 0; k < np; ++k) c.params[k] = table.index(d.division[c.i[k]], d.division[c.j[k]]);
-  c.force.reserve(np); c.force.resize(np);
-  c.touching.reserve(np); c.touching.resize(np);
+    ++k;
+  });
+  resize_exact(c.params, np);
+  for (std::size_t e = 0; e < np; ++e) c.params[e] = table.index(d.division[c.i[e]], d.division[c.j[e]]);
+  resize_exact(c.force, np);
+  resize_exact(c.touching, np);
   build_incidence(d.size(), c.i, c.j, pair_inc);
   for (std::size_t k = 0; k < d.size(); ++k) {
     d.x_ref[k] = static_cast<float>(d.kin[k].x);
