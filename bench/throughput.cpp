@@ -87,8 +87,8 @@ void print_memory(const solver::Simulation& sim) {
                        bytes(d.z_ref) + bytes(d.division) + bytes(d.support);
   const double bonds = bytes(b.i) + bytes(b.j) + bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state) +
                        bytes(b.params);
-  const double pairs = bytes(c.i) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +
-                       bytes(c.force) + bytes(c.touching);
+  const double pairs = bytes(c.first) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +
+                       bytes(c.force);
   const double model = bytes(a.x) + bytes(a.z) + bytes(a.radius) + bytes(a.division) + bytes(a.support);
   const struct mallinfo2 mi = mallinfo2();
   const double heap = static_cast<double>(mi.uordblks + mi.hblkhd);
@@ -146,8 +146,7 @@ int main(int argc, char** argv) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double inter = sim.mean_interactions() * static_cast<double>(sim.steps() + 1) - inter0;
       const double discs = static_cast<double>(sim.discs().size());
-      std::size_t touching = 0;
-      for (auto t : sim.contacts().touching) touching += t;
+      const auto touching = static_cast<std::size_t>(sim.touching_contacts());
       const double ps = discs * static_cast<double>(steps);
       std::printf("%s,%zu,%zu,%zu,%s,%ld,%.2f,%.2f,%.2f,%.2f,%.0f,%lld\n", label.c_str(), sim.discs().size(),
                   sim.bonds().size(), touching, th.c_str(), steps, secs * 1e9 / ps, secs * 1e9 / inter,

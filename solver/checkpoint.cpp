@@ -5,7 +5,7 @@
 // change when the next rebuild happens), crack log and counters, plus the run loop's cadence and
 // watchdog accounts. What setup() derives from the model (masses, pair table, bonds, Δt,
 // reference discs, bounds) is rebuilt from the scenario and checked against a fingerprint
-// instead of being stored, so a checkpoint costs ~150 bytes per disc + ~9 per bond + ~45 per
+// instead of being stored, so a checkpoint costs ~92 bytes per disc + ~9 per bond + ~14 per
 // Verlet pair. A FNV-1a checksum over all of it turns any damage into a clear refusal.
 #include "solver/checkpoint.hpp"
 
@@ -31,7 +31,7 @@ struct CheckpointAccess {
 
 namespace {
 
-constexpr int64_t kFormat = 2;  // 2: one Verlet list with the bonds in it (no bond_force)
+constexpr int64_t kFormat = 3;  // 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 static_assert(sizeof(PairForce) == 3 * sizeof(double) && std::is_trivially_copyable_v<PairForce>);
@@ -79,10 +79,9 @@ struct Arrays {
   std::vector<float> x_ref, z_ref;
   std::vector<double> bond_shear;
   std::vector<uint8_t> bond_state;
-  std::vector<int32_t> contact_i, contact_j;
-  std::vector<double> contact_shear, contact_force;
+  std::vector<int32_t> contact_first, contact_j;
+  std::vector<double> contact_shear;
   std::vector<uint16_t> contact_params;
-  std::vector<uint8_t> contact_touching;
   std::vector<double> crack_time, crack_x, crack_z;
   std::vector<int32_t> crack_bond;
   std::vector<uint8_t> crack_cause;
@@ -93,8 +92,8 @@ struct Arrays {
     f("kinematics", kin); f("phi", phi); f("fx", fx); f("fz", fz); f("moment", moment);
     f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state);
-    f("contact_i", contact_i); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
-    f("contact_force", contact_force); f("contact_params", contact_params); f("contact_touching", contact_touching);
+    f("contact_first", contact_first); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
+    f("contact_params", contact_params);
     f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond);
     f("crack_cause", crack_cause); f("division_cracks", division_cracks); f("rows", rows);
   }
@@ -146,14 +145,19 @@ Loaded load(const h5::File& f) {
   for (auto* v : {&L.a.phi, &L.a.fx, &L.a.fz, &L.a.moment}) ok = ok && v->size() == n;
   ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
   ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
-       L.a.contact_i.size() == c && L.a.contact_j.size() == c &&
-       L.a.contact_shear.size() == c && L.a.contact_force.size() == 3 * c && L.a.contact_params.size() == c &&
-       L.a.contact_touching.size() == c && L.a.crack_time.size() == k && L.a.crack_x.size() == k &&
+       L.a.contact_first.size() == n + 1 && L.a.contact_j.size() == c &&
+       L.a.contact_shear.size() == c && L.a.contact_params.size() == c && L.a.crack_time.size() == k && L.a.crack_x.size() == k &&
        L.a.crack_z.size() == k && L.a.crack_bond.size() == k && L.a.crack_cause.size() == k &&
        L.a.division_cracks.size() == 2 * static_cast<std::size_t>(L.s.divisions) &&
        L.a.rows.size() == L.row_names.size() && L.s.frame_every > 0 && L.s.series_every > 0 && L.s.steps >= 0;
-  for (std::size_t q = 0; ok && q < c; ++q)
-    ok = L.a.contact_i[q] >= 0 && L.a.contact_i[q] < L.a.contact_j[q] && static_cast<std::size_t>(L.a.contact_j[q]) < n;
+  ok = ok && L.a.contact_first[0] == 0 && static_cast<std::size_t>(L.a.contact_first[n]) == c;
+  for (std::size_t i = 0; ok && i < n; ++i) {
+    ok = L.a.contact_first[i] <= L.a.contact_first[i + 1];
+    for (int32_t q = L.a.contact_first[i]; ok && q < L.a.contact_first[i + 1]; ++q) {
+      const int32_t j = L.a.contact_j[static_cast<std::size_t>(q)];
+      ok = static_cast<int32_t>(i) < j && static_cast<std::size_t>(j) < n;
+    }
+  }
   for (std::size_t q = 0; ok && q < k; ++q)
     ok = L.a.crack_bond[q] >= 0 && static_cast<std::size_t>(L.a.crack_bond[q]) < m;
   if (!ok) throw std::runtime_error("damaged checkpoint: inconsistent sizes");
@@ -225,8 +229,8 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.kin = flatten<double>(d.kin); a.phi = d.phi;
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state;
-  a.contact_i = im.c.i; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
-  a.contact_force = flatten<double>(im.c.force); a.contact_params = im.c.params; a.contact_touching = im.c.touching;
+  a.contact_first = im.c.first; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
+  a.contact_params = im.c.params;
   for (const CrackEvent& e : im.cracks) {
     a.crack_time.push_back(e.time); a.crack_x.push_back(e.x); a.crack_z.push_back(e.z);
     a.crack_bond.push_back(e.bond); a.crack_cause.push_back(e.cause);
@@ -268,16 +272,17 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   d.fx = std::move(a.fx); d.fz = std::move(a.fz); d.moment = std::move(a.moment);
   d.x_ref = std::move(a.x_ref); d.z_ref = std::move(a.z_ref);
   im.b.shear_force = std::move(a.bond_shear); im.b.state = std::move(a.bond_state);
-  im.c.i = std::move(a.contact_i); im.c.j = std::move(a.contact_j); im.c.shear_force = std::move(a.contact_shear);
-  im.c.force = unflatten<PairForce>(a.contact_force); im.c.params = std::move(a.contact_params);
-  im.c.touching = std::move(a.contact_touching);
+  im.c.first = std::move(a.contact_first); im.c.j = std::move(a.contact_j);
+  im.c.shear_force = std::move(a.contact_shear); im.c.params = std::move(a.contact_params);
+  std::vector<PairForce>(im.c.size()).swap(im.c.force);  // results are recomputed before they are read
   // Each bond's pair in the list, found by (i, j): both lists are sorted.
   im.c.bond.assign(im.c.size(), -1);
   std::size_t q = 0;
-  for (std::size_t p = 0; p < im.c.size() && q < im.b.size(); ++p)
-    if (im.c.i[p] == im.b.i[q] && im.c.j[p] == im.b.j[q]) im.c.bond[p] = static_cast<int32_t>(q++);
+  im.c.for_each([&](int32_t p, int32_t i, int32_t j) {
+    if (q < im.b.size() && i == im.b.i[q] && j == im.b.j[q]) im.c.bond[static_cast<std::size_t>(p)] = static_cast<int32_t>(q++);
+  });
   if (q != im.b.size()) throw std::runtime_error("damaged checkpoint: a bond is missing from the Verlet list");
-  build_incidence(d.size(), im.c.i, im.c.j, im.pair_inc);
+  build_incidence(d.size(), im.c.j, im.pair_inc);
   im.cracks.clear();
   for (std::size_t k = 0; k < a.crack_time.size(); ++k)
     im.cracks.push_back({a.crack_time[k], a.crack_bond[k], a.crack_cause[k], a.crack_x[k], a.crack_z[k]});

@@ -86,22 +86,21 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
   }
 }
 
-void build_incidence(std::size_t discs, const std::vector<int32_t>& pi, const std::vector<int32_t>& pj,
-                     Incidence& out) {
-  out.offset.assign(discs + 1, 0);
-  const std::size_t m = pi.size();
-  for (std::size_t p = 0; p < m; ++p) {
-    ++out.offset[static_cast<std::size_t>(pi[p]) + 1];
-    ++out.offset[static_cast<std::size_t>(pj[p]) + 1];
-  }
-  for (std::size_t k = 0; k < discs; ++k) out.offset[k + 1] += out.offset[k];
-  out.entry.resize(2 * m);
-  std::vector<int64_t> fill(out.offset.begin(), out.offset.end() - 1);
+void build_incidence(std::size_t discs, const std::vector<int32_t>& pair_j, Incidence& out) {
+  // Counts land one slot up, so that after the fill each offset[k] has moved to where k's
+  // entries begin: no second array of write positions.
+  out.offset.assign(discs + 2, 0);
+  for (const int32_t j : pair_j) ++out.offset[static_cast<std::size_t>(j) + 2];
+  for (std::size_t k = 2; k < discs + 2; ++k) out.offset[k] += out.offset[k - 1];
+  out.pair.resize(pair_j.size());
   // Pairs are visited in index order, so each disc's entries are sorted by pair index.
-  for (std::size_t p = 0; p < m; ++p) {
-    out.entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(pi[p])]++)] = static_cast<int32_t>(2 * p);
-    out.entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(pj[p])]++)] = static_cast<int32_t>(2 * p + 1);
-  }
+  for (std::size_t p = 0; p < pair_j.size(); ++p)
+    out.pair[static_cast<std::size_t>(out.offset[static_cast<std::size_t>(pair_j[p]) + 1]++)] = static_cast<int32_t>(p);
+  out.offset.pop_back();
+}
+
+void CellGrid::release() {
+  for (auto* v : {&cell_start_, &cell_items_, &cell_of_, &scratch_}) std::vector<int32_t>().swap(*v);
 }
 
 }  // namespace mdem::solver

@@ -14,14 +14,15 @@ class CellGrid {
   // Reuses its buffers, so repeated builds allocate only when the model grows denser.
   void pairs_within(const Discs& d, double scale, double extra,
                     std::vector<int32_t>& out_i, std::vector<int32_t>& out_j);
+  // Frees the buffers (~14 bytes per disc) until the next build.
+  void release();
 
  private:
   std::vector<int32_t> cell_start_, cell_items_, cell_of_;
   std::vector<int32_t> scratch_;
 };
 
-// Builds per-disc incidence (CSR) of pairs given as (i, j) arrays; entries ordered by pair index.
-void build_incidence(std::size_t discs, const std::vector<int32_t>& pi, const std::vector<int32_t>& pj,
-                     Incidence& out);
+// Builds, for each disc, the pairs whose j it is (CSR), ordered by pair index.
+void build_incidence(std::size_t discs, const std::vector<int32_t>& pair_j, Incidence& out);
 
 }  // namespace mdem::solver

@@ -300,13 +300,12 @@ std::vector<std::string> check_output(const Simulation& sim, const RunOptions& o
   // Room: uncompressed sizes (compression only helps), the checkpoint copy included.
   const double n = static_cast<double>(sim.discs().size()), m = static_cast<double>(sim.bonds().size());
   const double verlet = static_cast<double>(sim.contacts().size());
-  double touching = 0.0;
-  for (uint8_t t : sim.contacts().touching) touching += t;
+  const auto touching = static_cast<double>(sim.touching_contacts());
   const double divisions = static_cast<double>(sim.model().assembly.division_names.size());
   const double fixed = n * 40.0 + m * 28.0 + 256e3;
   const double frame = n * 40.0 + m * 9.0 + std::max(touching, n) * 16.0 + 64.0;
   const double series_row = 96.0 + 16.0 * divisions;
-  const double state = n * 144.0 + m * 33.0 + verlet * 43.0 + 64e3;
+  const double state = n * 100.0 + m * 12.0 + verlet * 16.0 + 64e3;  // the checkpoint (checkpoint.cpp)
   const double dt = sim.dt();
   const double steps = std::ceil(sim.model().settings.duration / dt);
   const double frames = steps / std::max(1.0, std::round(opt.frames_every / dt)) + 2.0;

@@ -323,12 +323,12 @@ void RunWriter::write_frame(const Simulation& sim) {
   w.scratch_i.clear(); w.scratch_j.clear();
   std::vector<double>& cf = w.scratch_d;
   cf.clear();
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    if (!c.touching[q]) continue;
-    w.scratch_i.push_back(c.i[q]);
-    w.scratch_j.push_back(c.j[q]);
-    cf.push_back(sim.contact_normal_force(q));
-  }
+  c.for_each([&](int32_t q, int32_t i, int32_t j) {
+    if (!overlapping(d.kin[static_cast<std::size_t>(i)], d.kin[static_cast<std::size_t>(j)])) return;
+    w.scratch_i.push_back(i);
+    w.scratch_j.push_back(j);
+    cf.push_back(sim.contact_normal_force(static_cast<std::size_t>(q), i));
+  });
   w.set(f_ci).append(w.scratch_i.data(), w.scratch_i.size());
   w.set(f_cj).append(w.scratch_j.data(), w.scratch_j.size());
   w.set(f_cf).append(cf.data(), cf.size());

@@ -27,13 +27,6 @@ namespace mdem::solver {
 
 namespace {
 
-// Resizes to n with capacity n when it has to grow (resize alone may allocate up to twice that).
-template <typename T>
-void resize_exact(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  v.resize(n);
-}
-
 int group_named(const Assembly& a, const std::string& name) {
   for (std::size_t k = 0; k < a.support_names.size(); ++k)
     if (a.support_names[k] == name) return static_cast<int>(k + 1);
@@ -51,6 +44,9 @@ void Simulation::Impl::setup() {
   gravity = model.loads.gravity;
   damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
 
+  // The per-disc geometry moves into d (x0, z0, radius, division, support); the model keeps
+  // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
+  fingerprint = model_fingerprint(model);
   d.division = a.division; d.support = a.support;
   d.x0 = a.x; d.z0 = a.z;
   d.x_ref.assign(a.x.begin(), a.x.end()); d.z_ref.assign(a.z.begin(), a.z.end());
@@ -68,10 +64,18 @@ void Simulation::Impl::setup() {
     d.inv_inertia[k] = free ? 2.0 / (d.mass[k] * r * r) : 0.0;
     d.kin[k] = {a.x[k], a.z[k], 0.0, 0.0, 0.0, r};
   }
+  {  // freed before the bonds and the Verlet list are built, so they are not in the peak
+    Assembly& geometry = model.assembly;
+    std::vector<double>().swap(geometry.x);
+    std::vector<double>().swap(geometry.z);
+    std::vector<double>().swap(geometry.radius);
+    std::vector<int32_t>().swap(geometry.division);
+    std::vector<int32_t>().swap(geometry.support);
+  }
   // A division whose discs are all supports is a support division (ground, platens).
   std::vector<bool> support_division(a.division_names.size(), true);
   for (std::size_t k = 0; k < n; ++k)
-    if (a.support[k] == 0) support_division[static_cast<std::size_t>(a.division[k])] = false;
+    if (d.support[k] == 0) support_division[static_cast<std::size_t>(d.division[k])] = false;
   table = make_pair_table(model.materials, a.joints, support_division);
 
   double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
@@ -88,7 +92,7 @@ void Simulation::Impl::setup() {
 
   ground_group = group_named(a, "ground");
   for (std::size_t k = 0; k < n; ++k)
-    if (a.support[k] != 0) support_discs.push_back(static_cast<int32_t>(k));
+    if (d.support[k] != 0) support_discs.push_back(static_cast<int32_t>(k));
   platen_top = group_named(a, "platen_top");
   platen_bottom = group_named(a, "platen_bottom");
 
@@ -127,16 +131,6 @@ void Simulation::Impl::setup() {
 
   prescribe_supports(0.0, 0.0);
   compute_forces(false);
-
-  // The per-disc geometry now lives in d (x0, z0, radius, division, support); the model keeps
-  // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
-  fingerprint = model_fingerprint(model);
-  Assembly& geometry = model.assembly;
-  std::vector<double>().swap(geometry.x);
-  std::vector<double>().swap(geometry.z);
-  std::vector<double>().swap(geometry.radius);
-  std::vector<int32_t>().swap(geometry.division);
-  std::vector<int32_t>().swap(geometry.support);
 }
 
 // Eq. 3–5: a pore-spring between i and j of one division (or across a bonded joint)
@@ -174,54 +168,69 @@ void Simulation::Impl::create_bonds() {
 // New Verlet list: the pairs within reach now, merged with the bonds (both sorted by (i, j)),
 // so that every pore-spring keeps its pair even after its discs have moved apart. The
 // element springs' tangential history is carried over by (i, j) from the old list.
+// Memory over reuse: the new list is built in exact-size arrays while the old one is read,
+// then the old one is freed; the per-pair results (dead between steps) are freed first, and
+// the search's scratch after, so that neither sits in the peak nor stays between rebuilds.
 void Simulation::Impl::rebuild_contacts() {
-  grid.pairs_within(d, 1.0, skin, new_i, new_j);
+  const std::size_t n = d.size();
+  std::vector<int32_t> near_i, near_j;
+  grid.pairs_within(d, 1.0, skin, near_i, near_j);
+  grid.release();
   // Two discs of one support group move as one and never need a contact.
   std::size_t w = 0;
-  for (std::size_t p = 0; p < new_i.size(); ++p) {
-    if (d.support[new_i[p]] != 0 && d.support[new_i[p]] == d.support[new_j[p]]) continue;
-    new_i[w] = new_i[p]; new_j[w] = new_j[p]; ++w;
+  for (std::size_t p = 0; p < near_i.size(); ++p) {
+    if (d.support[near_i[p]] != 0 && d.support[near_i[p]] == d.support[near_j[p]]) continue;
+    near_i[w] = near_i[p]; near_j[w] = near_j[p]; ++w;
   }
-  new_i.resize(w); new_j.resize(w);
-  // Union with the bonds into c's arrays; the old list is read from the scratch it is swapped
-  // into. Walked twice: once to count, so that the arrays are sized exactly (no growth slack
-  // per pair), once to fill.
+  std::vector<PairForce>().swap(c.force);
+  // Union with the bonds. Walked twice: once to count, so that the arrays are sized exactly
+  // (no growth slack per pair), once to fill.
   auto before = [](int32_t ai, int32_t aj, int32_t bi, int32_t bj) { return ai < bi || (ai == bi && aj < bj); };
   auto union_with_bonds = [&](auto&& emit) {  // emit(i, j, bond or −1), in (i, j) order
     const auto nb = static_cast<int32_t>(b.size());
     std::size_t p = 0;
     int32_t q = 0;
     while (p < w || q < nb) {
-      if (q < nb && (p == w || !before(new_i[p], new_j[p], b.i[q], b.j[q]))) {
-        if (p < w && new_i[p] == b.i[q] && new_j[p] == b.j[q]) ++p;  // within reach as well: one pair
+      if (q < nb && (p == w || !before(near_i[p], near_j[p], b.i[q], b.j[q]))) {
+        if (p < w && near_i[p] == b.i[q] && near_j[p] == b.j[q]) ++p;  // within reach as well: one pair
         emit(b.i[q], b.j[q], q);
         ++q;
       } else {
-        emit(new_i[p], new_j[p], -1);
+        emit(near_i[p], near_j[p], -1);
         ++p;
       }
     }
   };
   std::size_t np = 0;
   union_with_bonds([&](int32_t, int32_t, int32_t) { ++np; });
-  std::swap(c.i, old_i); std::swap(c.j, old_j); std::swap(c.shear_force, old_shear);
-  resize_exact(c.i, np); resize_exact(c.j, np); resize_exact(c.bond, np); resize_exact(c.shear_force, np);
-  std::size_t k = 0, o = 0;
+  if (np > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
+    throw std::runtime_error("more than 2^31 Verlet pairs: the model is too large for this build");
+  Contacts next;
+  next.first.assign(n + 1, 0);
+  next.j.resize(np); next.bond.resize(np); next.shear_force.resize(np); next.params.resize(np);
+  std::size_t k = 0;
   union_with_bonds([&](int32_t i, int32_t j, int32_t bond) {
-    while (o < old_i.size() && before(old_i[o], old_j[o], i, j)) ++o;
-    const bool kept = o < old_i.size() && old_i[o] == i && old_j[o] == j;
-    c.i[k] = i; c.j[k] = j; c.bond[k] = bond;
-    c.shear_force[k] = kept ? old_shear[o] : 0.0;
+    // The old pair (i, j), if any: among i's old pairs, sorted by j.
+    double shear = 0.0;
+    if (!c.first.empty()) {
+      const auto from = c.j.begin() + c.first[i], to = c.j.begin() + c.first[i + 1];
+      const auto o = std::lower_bound(from, to, j);
+      if (o != to && *o == j) shear = c.shear_force[static_cast<std::size_t>(o - c.j.begin())];
+    }
+    ++next.first[static_cast<std::size_t>(i) + 1];
+    next.j[k] = j; next.bond[k] = bond; next.shear_force[k] = shear;
+    next.params[k] = table.index(d.division[i], d.division[j]);
     ++k;
   });
-  resize_exact(c.params, np);
-  for (std::size_t e = 0; e < np; ++e) c.params[e] = table.index(d.division[c.i[e]], d.division[c.j[e]]);
-  resize_exact(c.force, np);
-  resize_exact(c.touching, np);
-  build_incidence(d.size(), c.i, c.j, pair_inc);
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    d.x_ref[k] = static_cast<float>(d.kin[k].x);
-    d.z_ref[k] = static_cast<float>(d.kin[k].z);
+  for (std::size_t a = 0; a < n; ++a) next.first[a + 1] += next.first[a];
+  std::vector<int32_t>().swap(near_i);
+  std::vector<int32_t>().swap(near_j);
+  c = std::move(next);
+  c.force.resize(np);
+  build_incidence(n, c.j, pair_inc);
+  for (std::size_t a = 0; a < n; ++a) {
+    d.x_ref[a] = static_cast<float>(d.kin[a].x);
+    d.z_ref[a] = static_cast<float>(d.kin[a].z);
   }
   ++rebuilds;
 }
@@ -255,8 +264,6 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
 double Simulation::Impl::compute_forces(bool second_half_kick) {
   const double h = dt;
   const int64_t m = static_cast<int64_t>(b.size());
-  const int64_t np = static_cast<int64_t>(c.size());
-  const int64_t n = static_cast<int64_t>(d.size());
   const Kinematics* K = d.kin.data();
   const double* MS = d.mass.data();
   PairForce* F = c.force.data();
@@ -272,73 +279,71 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const auto [begin, end] = shares.share(thread, team);
     double started = omp_get_wtime();
-    const auto first_pair = [&](int64_t k) {  // pairs are sorted by i
-      return std::lower_bound(c.i.begin(), c.i.end(), static_cast<int32_t>(k)) - c.i.begin();
-    };
-    const int64_t q_end = end == n ? np : first_pair(end);
     // Each Verlet pair: its pore-spring (eq. 3–7, rotation included) if it has one, and its
     // element spring while the discs overlap (Coulomb slip), with their dashpots.
-    for (int64_t q = first_pair(begin); q < q_end; ++q) {
-      const Kinematics& ki = K[c.i[q]];
-      const Kinematics& kj = K[c.j[q]];
-      const int32_t bond = c.bond[q];
-      const double dx = kj.x - ki.x, dz = kj.z - ki.z;
-      const double dist2 = dx * dx + dz * dz;
-      const double reach = ki.radius + kj.radius;
-      const bool overlap = dist2 < reach * reach;
-      if (bond < 0 && !overlap) {
-        c.shear_force[q] = 0.0; c.touching[q] = 0;
-        F[q] = {0.0, 0.0, 0.0};
-        continue;
-      }
-      const PairParams& p = P[c.params[q]];
-      const double dist = std::sqrt(dist2);
-      const double inv = 1.0 / dist;
-      const double nx = dx * inv, nz = dz * inv;
-      const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
-      const double vn = rvx * nx + rvz * nz;
-      const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
-      const double mred = p.dashpot_ratio > 0.0 ? MS[c.i[q]] * MS[c.j[q]] / (MS[c.i[q]] + MS[c.j[q]]) : 0.0;
-      double fn = 0.0, fs = 0.0;
-      if (bond >= 0) {
-        const auto state = static_cast<BondState>(b.state[bond]);
-        const laws::PoreSpringResult r =
-            laws::pore_spring(p, dist, b.rest_length[bond], b.shear_force[bond], p.ks_pore * vt * h, state);
-        double bn = r.normal, bs = r.shear;
-        if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || bn != 0.0)) {
-          bn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
-          bs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
-          if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
-            const double limit = p.pore_friction * (-r.normal);
-            if (std::abs(bs) > limit) bs = std::copysign(limit, bs);
+    for (int64_t ii = begin; ii < end; ++ii) {
+      const Kinematics& ki = K[ii];
+      for (int32_t q = c.first[ii]; q < c.first[ii + 1]; ++q) {
+        const int32_t jj = c.j[q];
+        const Kinematics& kj = K[jj];
+        const int32_t bond = c.bond[q];
+        const double dx = kj.x - ki.x, dz = kj.z - ki.z;
+        const double dist2 = dx * dx + dz * dz;
+        const double reach = ki.radius + kj.radius;
+        const bool overlap = overlapping(ki, kj);
+        if (bond < 0 && !overlap) {
+          c.shear_force[q] = 0.0;
+          F[q] = {0.0, 0.0, 0.0};
+          continue;
+        }
+        const PairParams& p = P[c.params[q]];
+        const double dist = std::sqrt(dist2);
+        const double inv = 1.0 / dist;
+        const double nx = dx * inv, nz = dz * inv;
+        const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
+        const double vn = rvx * nx + rvz * nz;
+        const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
+        const double mred = p.dashpot_ratio > 0.0 ? MS[ii] * MS[jj] / (MS[ii] + MS[jj]) : 0.0;
+        double fn = 0.0, fs = 0.0;
+        if (bond >= 0) {
+          const auto state = static_cast<BondState>(b.state[bond]);
+          const laws::PoreSpringResult r =
+              laws::pore_spring(p, dist, b.rest_length[bond], b.shear_force[bond], p.ks_pore * vt * h, state);
+          double bn = r.normal, bs = r.shear;
+          if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || bn != 0.0)) {
+            bn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
+            bs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
+            if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
+              const double limit = p.pore_friction * (-r.normal);
+              if (std::abs(bs) > limit) bs = std::copysign(limit, bs);
+            }
           }
+          b.shear_force[bond] = r.shear;
+          if (r.state != state) {
+            b.state[bond] = static_cast<uint8_t>(r.state);
+            const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
+            break_buffer[static_cast<std::size_t>(slot)] = bond;
+          }
+          fn = bn; fs = bs;
         }
-        b.shear_force[bond] = r.shear;
-        if (r.state != state) {
-          b.state[bond] = static_cast<uint8_t>(r.state);
-          const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
-          break_buffer[static_cast<std::size_t>(slot)] = bond;
+        if (overlap) {
+          ++touching;
+          const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
+          double cn = -r.compression, cs = r.shear;
+          if (p.dashpot_ratio > 0.0) {
+            cn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
+            cs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
+            // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
+            const double limit = p.contact_friction * r.compression;
+            if (std::abs(cs) > limit) cs = std::copysign(limit, cs);
+          }
+          c.shear_force[q] = r.shear;
+          fn += cn; fs += cs;
+        } else {
+          c.shear_force[q] = 0.0;
         }
-        fn = bn; fs = bs;
+        F[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
       }
-      if (overlap) {
-        ++touching;
-        const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
-        double cn = -r.compression, cs = r.shear;
-        if (p.dashpot_ratio > 0.0) {
-          cn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
-          cs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
-          // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
-          const double limit = p.contact_friction * r.compression;
-          if (std::abs(cs) > limit) cs = std::copysign(limit, cs);
-        }
-        c.shear_force[q] = r.shear;
-        c.touching[q] = 1;
-        fn += cn; fs += cs;
-      } else {
-        c.shear_force[q] = 0.0; c.touching[q] = 0;
-      }
-      F[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
     }
 
     shares.add_busy(thread, team, omp_get_wtime() - started);
@@ -352,12 +357,15 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
     for (int64_t k = begin; k < end; ++k) {
       // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
+      // In pair order: the pairs where k is j (their i < k), then k's own.
       double fx = 0.0, fz = 0.0, fs = 0.0;
-      for (int64_t e = pair_inc.offset[k]; e < pair_inc.offset[k + 1]; ++e) {
-        const int32_t code = pair_inc.entry[e];
-        const PairForce& f = F[code >> 1];
-        const double sign = (code & 1) ? -1.0 : 1.0;
-        fx += sign * f.fx; fz += sign * f.fz; fs += f.fs;
+      for (int32_t e = pair_inc.offset[k]; e < pair_inc.offset[k + 1]; ++e) {
+        const PairForce& f = F[pair_inc.pair[e]];
+        fx -= f.fx; fz -= f.fz; fs += f.fs;
+      }
+      for (int32_t q = c.first[k]; q < c.first[k + 1]; ++q) {
+        const PairForce& f = F[q];
+        fx += f.fx; fz += f.fz; fs += f.fs;
       }
       const bool free = d.support[k] == 0;
       if (free) {
@@ -491,6 +499,12 @@ const std::vector<CrackEvent>& Simulation::cracks() const { return impl_->cracks
 const std::vector<std::array<int64_t, 2>>& Simulation::division_cracks() const { return impl_->division_cracks; }
 const std::string& Simulation::instability() const { return impl_->instability; }
 int64_t Simulation::neighbour_rebuilds() const { return impl_->rebuilds; }
+int64_t Simulation::touching_contacts() const {
+  const Impl& s = *impl_;
+  int64_t n = 0;
+  s.c.for_each([&](int32_t, int32_t i, int32_t j) { n += overlapping(s.d.kin[i], s.d.kin[j]); });
+  return n;
+}
 double Simulation::bond_normal_force(std::size_t q) const {
   const Impl& s = *impl_;
   const auto i = static_cast<std::size_t>(s.b.i[q]), j = static_cast<std::size_t>(s.b.j[q]);
@@ -502,10 +516,10 @@ double Simulation::bond_normal_force(std::size_t q) const {
   return s.table.rows[s.b.params[q]].kn_pore * stretch;
 }
 
-double Simulation::contact_normal_force(std::size_t q) const {
+double Simulation::contact_normal_force(std::size_t q, int32_t i_disc) const {
   const Impl& s = *impl_;
-  if (!s.c.touching[q]) return 0.0;
-  const auto i = static_cast<std::size_t>(s.c.i[q]), j = static_cast<std::size_t>(s.c.j[q]);
+  const auto i = static_cast<std::size_t>(i_disc), j = static_cast<std::size_t>(s.c.j[q]);
+  if (!overlapping(s.d.kin[i], s.d.kin[j])) return 0.0;
   const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
   const double overlap = s.d.kin[i].radius + s.d.kin[j].radius - std::sqrt(dx * dx + dz * dz);
   return overlap > 0.0 ? s.table.rows[s.c.params[q]].kn_contact * overlap : 0.0;
@@ -557,13 +571,13 @@ Observables Simulation::observe() const {
     if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
     if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
   }
-  for (std::size_t q = 0; q < s.c.size(); ++q) {
-    if (!s.c.touching[q]) continue;
+  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
+    if (!overlapping(d.kin[i], d.kin[j])) return;
     const PairParams& p = s.table.rows[s.c.params[q]];
-    const double fn = contact_normal_force(q), fs = s.c.shear_force[q];
+    const double fn = contact_normal_force(q, i), fs = s.c.shear_force[q];
     if (p.kn_contact > 0.0) se += 0.5 * fn * fn / p.kn_contact;
     if (p.ks_contact > 0.0) se += 0.5 * fs * fs / p.ks_contact;
-  }
+  });
   o.strain_energy = se;
   o.cracks_tension = s.cracks_tension;
   o.cracks_shear = s.cracks_shear;
@@ -595,19 +609,19 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   // Each bond above already counts its element spring (in parallel under compression). Other
   // pairs count where they act now (overlap) or will act at once: unbonded neighbours that
   // (nearly) touch.
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    const auto i = static_cast<std::size_t>(c.i[q]), j = static_cast<std::size_t>(c.j[q]);
+  c.for_each([&](int32_t q, int32_t pi, int32_t pj) {
+    const auto i = static_cast<std::size_t>(pi), j = static_cast<std::size_t>(pj);
     const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
     const double dist = std::sqrt(dx * dx + dz * dz);
     const double reach = d.kin[i].radius + d.kin[j].radius;
     const PairParams& p = t.rows[c.params[q]];
     const bool bonded = p.bonded && dist < p.alpha * reach;
-    const bool overlapping = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
-    if (!overlapping && (bonded || dist > 1.02 * reach)) continue;
+    const bool overlap = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
+    if (!overlap && (bonded || dist > 1.02 * reach)) return;
     k_sum[i] += p.kn_contact + p.ks_contact;
     k_sum[j] += p.kn_contact + p.ks_contact;
     dmin = std::min(dmin, dist);
-  }
+  });
   double spring_mass = std::numeric_limits<double>::max();
   for (std::size_t k = 0; k < n; ++k)
     if (k_sum[k] > 0.0 && d.support[k] == 0) spring_mass = std::min(spring_mass, std::sqrt(d.mass[k] / k_sum[k]));

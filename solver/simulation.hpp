@@ -67,8 +67,10 @@ class Simulation {
   const std::string& instability() const;
   // Spring force of bond q now: N, tension positive, 0 for a crack in tension (eq. 6).
   double bond_normal_force(std::size_t q) const;
-  // Element-spring force of Verlet pair q now: N, compression positive, 0 when apart.
-  double contact_normal_force(std::size_t q) const;
+  // Element-spring force of Verlet pair q (whose i is i) now: N, compression positive, 0 when apart.
+  double contact_normal_force(std::size_t q, int32_t i) const;
+  // Verlet pairs whose discs overlap now (element springs acting).
+  int64_t touching_contacts() const;
   // Mean number of bonds + touching contacts evaluated per step so far.
   double mean_interactions() const;
   int64_t neighbour_rebuilds() const;

@@ -20,7 +20,7 @@ struct Simulation::Impl {
   Contacts c;
   PairTable table;
   CellGrid grid;
-  Incidence pair_inc;  // per disc, its Verlet pairs (bonds included)
+  Incidence pair_inc;  // per disc, the Verlet pairs (bonds included) in which it is the j
   TimeStepChoice dt_choice;
   double dt = 0.0, time = 0.0, skin = 0.0;
   double ref_rounding = 0.0;  // bound of the float rounding of x_ref, z_ref [m]
@@ -40,10 +40,6 @@ struct Simulation::Impl {
   std::vector<int32_t> support_discs;  // discs with prescribed motion, in index order
   double width0 = 1.0;
   double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
-  // Scratch for neighbour rebuilds (kept to avoid reallocation).
-  // new_i/new_j: the pairs within reach; old_*: the previous list while the new one is merged.
-  std::vector<int32_t> new_i, new_j, old_i, old_j;
-  std::vector<double> old_shear;
 
   void setup();
   void create_bonds();
@@ -59,7 +55,7 @@ struct Simulation::Impl {
   double step_fraction(int64_t k) const {
     if (!std::isfinite(d.kin[k].x) || !std::isfinite(d.kin[k].z) || !std::isfinite(d.kin[k].vx) || !std::isfinite(d.kin[k].vz))
       return 1e300;
-    const bool connected = pair_inc.offset[k + 1] > pair_inc.offset[k];
+    const bool connected = pair_inc.offset[k + 1] > pair_inc.offset[k] || c.first[k + 1] > c.first[k];
     if (!connected) return 0.0;
     return std::max(std::abs(d.kin[k].vx), std::abs(d.kin[k].vz)) * dt / d.kin[k].radius;
   }

@@ -50,25 +50,38 @@ struct Bonds {
 };
 
 // The Verlet list: every pair that carries a pore-spring plus every pair closer than
-// r_i + r_j + skin, sorted by (i, j). One pass evaluates a pair's pore-spring (if any) and its
-// element spring (while the discs overlap) from one read of the two discs, and writes one result.
+// r_i + r_j + skin, sorted by (i, j) and stored by i (CSR: disc i's pairs (i, j > i) are
+// first[i] … first[i+1] − 1). One pass evaluates a pair's pore-spring (if any) and its element
+// spring (while the discs overlap) from one read of the two discs, and writes one result.
 struct Contacts {
-  std::vector<int32_t> i, j;
+  std::vector<int32_t> first;             // [N + 1]
+  std::vector<int32_t> j;
   std::vector<int32_t> bond;              // index into Bonds, or −1 for a pair without pore-spring
   std::vector<double> shear_force;        // element-spring tangential history, kept across rebuilds by (i, j)
   std::vector<uint16_t> params;
-  std::vector<PairForce> force;
-  std::vector<uint8_t> touching;          // element spring active (discs overlap) in the last pass
+  std::vector<PairForce> force;           // this step's results; dead between steps
 
-  std::size_t size() const { return i.size(); }
+  std::size_t size() const { return j.size(); }
+  // f(pair q, i, j) for every pair, in (i, j) order.
+  template <typename F>
+  void for_each(F&& f) const {
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      for (int32_t q = first[i]; q < first[i + 1]; ++q) f(q, static_cast<int32_t>(i), j[static_cast<std::size_t>(q)]);
+  }
 };
 
-// For each disc, the Verlet pairs it belongs to, in a fixed order: CSR.
-// entry = 2·pair + (1 if the disc is the pair's j). Summing in this order makes the
-// forces bit-identical for any thread count.
+// For each disc, the Verlet pairs in which it is the j, in pair order (CSR). The gather sums
+// these, then the disc's own pairs (Contacts::first): in pair order either way, so the forces
+// are bit-identical for any thread count.
 struct Incidence {
-  std::vector<int64_t> offset;            // [N + 1]
-  std::vector<int32_t> entry;
+  std::vector<int32_t> offset;            // [N + 1]
+  std::vector<int32_t> pair;
 };
+
+// Whether the element spring of a pair acts: the discs overlap (the pair loop's test).
+inline bool overlapping(const Kinematics& a, const Kinematics& b) {
+  const double dx = b.x - a.x, dz = b.z - a.z, reach = a.radius + b.radius;
+  return dx * dx + dz * dz < reach * reach;
+}
 
 }  // namespace mdem::solver
