@@ -85,8 +85,7 @@ void print_memory(const solver::Simulation& sim) {
   const double discs = bytes(d.kin) + bytes(d.phi) + bytes(d.fx) + bytes(d.fz) + bytes(d.moment) + bytes(d.mass) +
                        bytes(d.inv_mass) + bytes(d.inv_inertia) + bytes(d.x0) + bytes(d.z0) + bytes(d.x_ref) +
                        bytes(d.z_ref) + bytes(d.division) + bytes(d.support);
-  const double bonds = bytes(b.i) + bytes(b.j) + bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state) +
-                       bytes(b.params);
+  const double bonds = bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state);
   const double pairs = bytes(c.first) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +
                        bytes(c.force);
   const double model = bytes(a.x) + bytes(a.z) + bytes(a.radius) + bytes(a.division) + bytes(a.support);

@@ -79,11 +79,11 @@ struct Arrays {
   std::vector<float> x_ref, z_ref;
   std::vector<double> bond_shear;
   std::vector<uint8_t> bond_state;
-  std::vector<int32_t> contact_first, contact_j;
+  std::vector<int32_t> contact_first, contact_j, contact_bond;
   std::vector<double> contact_shear;
   std::vector<uint16_t> contact_params;
   std::vector<double> crack_time, crack_x, crack_z;
-  std::vector<int32_t> crack_bond;
+  std::vector<int32_t> crack_bond, crack_i, crack_j;
   std::vector<uint8_t> crack_cause;
   std::vector<int64_t> division_cracks, rows;
 
@@ -93,8 +93,8 @@ struct Arrays {
     f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state);
     f("contact_first", contact_first); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
-    f("contact_params", contact_params);
-    f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond);
+    f("contact_params", contact_params); f("contact_bond", contact_bond);
+    f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond); f("crack_i", crack_i); f("crack_j", crack_j);
     f("crack_cause", crack_cause); f("division_cracks", division_cracks); f("rows", rows);
   }
 };
@@ -146,7 +146,8 @@ Loaded load(const h5::File& f) {
   ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
   ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
        L.a.contact_first.size() == n + 1 && L.a.contact_j.size() == c &&
-       L.a.contact_shear.size() == c && L.a.contact_params.size() == c && L.a.crack_time.size() == k && L.a.crack_x.size() == k &&
+       L.a.contact_shear.size() == c && L.a.contact_params.size() == c && L.a.contact_bond.size() == c &&
+       L.a.crack_time.size() == k && L.a.crack_i.size() == k && L.a.crack_j.size() == k && L.a.crack_x.size() == k &&
        L.a.crack_z.size() == k && L.a.crack_bond.size() == k && L.a.crack_cause.size() == k &&
        L.a.division_cracks.size() == 2 * static_cast<std::size_t>(L.s.divisions) &&
        L.a.rows.size() == L.row_names.size() && L.s.frame_every > 0 && L.s.series_every > 0 && L.s.steps >= 0;
@@ -159,7 +160,16 @@ Loaded load(const h5::File& f) {
     }
   }
   for (std::size_t q = 0; ok && q < k; ++q)
-    ok = L.a.crack_bond[q] >= 0 && static_cast<std::size_t>(L.a.crack_bond[q]) < m;
+    ok = L.a.crack_bond[q] >= 0 && static_cast<std::size_t>(L.a.crack_bond[q]) < m && L.a.crack_i[q] >= 0 &&
+         L.a.crack_i[q] < L.a.crack_j[q] && static_cast<std::size_t>(L.a.crack_j[q]) < n;
+  // Every bond in the list once, in bond order (both are numbered in (i, j) order).
+  int64_t next_bond = 0;
+  for (std::size_t q = 0; ok && q < c; ++q) {
+    const int32_t bond = L.a.contact_bond[q];
+    if (bond >= 0) ok = bond == next_bond++;
+    else ok = bond == -1;
+  }
+  ok = ok && next_bond == L.s.bonds;
   if (!ok) throw std::runtime_error("damaged checkpoint: inconsistent sizes");
   return L;
 }
@@ -230,10 +240,11 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state;
   a.contact_first = im.c.first; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
-  a.contact_params = im.c.params;
+  a.contact_params = im.c.params; a.contact_bond = im.c.bond;
   for (const CrackEvent& e : im.cracks) {
     a.crack_time.push_back(e.time); a.crack_x.push_back(e.x); a.crack_z.push_back(e.z);
     a.crack_bond.push_back(e.bond); a.crack_cause.push_back(e.cause);
+    a.crack_i.push_back(e.i); a.crack_j.push_back(e.j);
   }
   for (const auto& dc : im.division_cracks) { a.division_cracks.push_back(dc[0]); a.division_cracks.push_back(dc[1]); }
   a.rows = rows;
@@ -275,23 +286,17 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   im.c.first = std::move(a.contact_first); im.c.j = std::move(a.contact_j);
   im.c.shear_force = std::move(a.contact_shear); im.c.params = std::move(a.contact_params);
   std::vector<PairForce>(im.c.size()).swap(im.c.force);  // results are recomputed before they are read
-  // Each bond's pair in the list, found by (i, j): both lists are sorted.
-  im.c.bond.assign(im.c.size(), -1);
-  std::size_t q = 0;
-  im.c.for_each([&](int32_t p, int32_t i, int32_t j) {
-    if (q < im.b.size() && i == im.b.i[q] && j == im.b.j[q]) im.c.bond[static_cast<std::size_t>(p)] = static_cast<int32_t>(q++);
-  });
-  if (q != im.b.size()) throw std::runtime_error("damaged checkpoint: a bond is missing from the Verlet list");
+  im.c.bond = std::move(a.contact_bond);
   build_incidence(d.size(), im.c.j, im.pair_inc);
   im.cracks.clear();
   for (std::size_t k = 0; k < a.crack_time.size(); ++k)
-    im.cracks.push_back({a.crack_time[k], a.crack_bond[k], a.crack_cause[k], a.crack_x[k], a.crack_z[k]});
+    im.cracks.push_back({a.crack_time[k], a.crack_bond[k], a.crack_cause[k], a.crack_x[k], a.crack_z[k], a.crack_i[k], a.crack_j[k]});
   for (std::size_t k = 0; k < im.division_cracks.size(); ++k)
     im.division_cracks[k] = {a.division_cracks[2 * k], a.division_cracks[2 * k + 1]};
   im.time = s.time; im.steps = s.steps; im.rebuilds = s.rebuilds; im.interactions = s.interactions;
   im.cracks_tension = s.cracks_tension; im.cracks_shear = s.cracks_shear;
   im.break_count.store(s.break_count);
-  im.break_buffer.assign(im.b.size(), 0);
+  im.size_break_buffer();
   im.instability.clear();
   return info_of(L);
 }

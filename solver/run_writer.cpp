@@ -215,14 +215,18 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   std::vector<double> xz(2 * w.n);
   for (std::size_t k = 0; k < w.n; ++k) { xz[2 * k] = d.x0[k]; xz[2 * k + 1] = d.z0[k]; }
   f.write("/particles/initial_position", xz, {w.n, 2});
-  f.write("/bonds/i", b.i);
-  f.write("/bonds/j", b.j);
+  const std::vector<std::array<int32_t, 2>> ends = sim.bond_ends();
+  std::vector<int32_t> bond_i(w.m), bond_j(w.m), bond_division(w.m), conn(2 * w.m);
+  for (std::size_t q = 0; q < w.m; ++q) {
+    const auto [i, j] = ends[q];
+    bond_i[q] = i; bond_j[q] = j;
+    bond_division[q] = std::min(d.division[static_cast<std::size_t>(i)], d.division[static_cast<std::size_t>(j)]);
+    conn[2 * q] = i; conn[2 * q + 1] = j;
+  }
+  f.write("/bonds/i", bond_i);
+  f.write("/bonds/j", bond_j);
   f.write("/bonds/rest_length", b.rest_length);
-  std::vector<int32_t> bond_division(w.m);
-  for (std::size_t q = 0; q < w.m; ++q) bond_division[q] = std::min(d.division[b.i[q]], d.division[b.j[q]]);
   f.write("/bonds/division", bond_division);
-  std::vector<int32_t> conn(2 * w.m);
-  for (std::size_t q = 0; q < w.m; ++q) { conn[2 * q] = b.i[q]; conn[2 * q + 1] = b.j[q]; }
   f.write("/bonds/connectivity", conn, {w.m, 2});
 
   using h5::Appendable;
@@ -317,8 +321,8 @@ void RunWriter::write_frame(const Simulation& sim) {
   w.set(f_vel).append(w.scratch_d.data(), 1);
   w.set(f_rot).append(d.phi.data(), 1);
   w.set(f_state).append(b.state.data(), 1);
-  w.scratch_d.resize(std::max(w.m, 2 * w.n));
-  for (std::size_t q = 0; q < w.m; ++q) w.scratch_d[q] = -sim.bond_normal_force(q);  // compression positive
+  sim.bond_normal_forces(w.scratch_d);
+  for (double& f : w.scratch_d) f = -f;  // compression positive
   w.set(f_bond_force).append(w.scratch_d.data(), 1);
   w.scratch_i.clear(); w.scratch_j.clear();
   std::vector<double>& cf = w.scratch_d;

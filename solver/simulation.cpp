@@ -88,7 +88,7 @@ void Simulation::Impl::setup() {
   dt_choice = choose_time_step(d, b, c, table, model.settings);
   dt = dt_choice.dt;
   division_cracks.assign(a.division_names.size(), {0, 0});
-  break_buffer.assign(b.size(), 0);
+  size_break_buffer();
 
   ground_group = group_named(a, "ground");
   for (std::size_t k = 0; k < n; ++k)
@@ -148,26 +148,32 @@ void Simulation::Impl::create_bonds() {
     const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
     return (d.kin[i].radius + d.kin[j].radius) * pp.alpha > std::sqrt(dx * dx + dz * dz);
   };
+  // The first Verlet list holds just the bonds; rebuild_contacts() adds the pairs within reach.
   std::size_t count = 0;
   for (std::size_t p = 0; p < pi.size(); ++p) count += bonds_here(p);
-  b.i.reserve(count); b.j.reserve(count); b.rest_length.reserve(count); b.params.reserve(count);
+  const std::size_t n = d.size();
+  c = Contacts{};
+  c.first.assign(n + 1, 0);
+  c.j.reserve(count); c.bond.reserve(count); c.params.reserve(count); c.shear_force.assign(count, 0.0);
+  b.rest_length.reserve(count);
   for (std::size_t p = 0; p < pi.size(); ++p) {
     if (!bonds_here(p)) continue;
     const int32_t i = pi[p], j = pj[p];
     const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
-    b.i.push_back(i);
-    b.j.push_back(j);
+    ++c.first[static_cast<std::size_t>(i) + 1];
+    c.j.push_back(j);
+    c.bond.push_back(static_cast<int32_t>(b.rest_length.size()));
+    c.params.push_back(table.index(d.division[i], d.division[j]));
     b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
-    b.params.push_back(table.index(d.division[i], d.division[j]));
   }
-  const std::size_t m = b.i.size();
-  b.shear_force.assign(m, 0.0);
-  b.state.assign(m, static_cast<uint8_t>(BondState::intact));
+  for (std::size_t a = 0; a < n; ++a) c.first[a + 1] += c.first[a];
+  b.shear_force.assign(count, 0.0);
+  b.state.assign(count, static_cast<uint8_t>(BondState::intact));
 }
 
-// New Verlet list: the pairs within reach now, merged with the bonds (both sorted by (i, j)),
-// so that every pore-spring keeps its pair even after its discs have moved apart. The
-// element springs' tangential history is carried over by (i, j) from the old list.
+// New Verlet list: the pairs within reach now, merged with the bonds, so that every
+// pore-spring keeps its pair even after its discs have moved apart. The element springs'
+// tangential history is carried over by (i, j) from the old list.
 // Memory over reuse: the new list is built in exact-size arrays while the old one is read,
 // then the old one is freed; the per-pair results (dead between steps) are freed first, and
 // the search's scratch after, so that neither sits in the peak nor stays between rebuilds.
@@ -182,41 +188,42 @@ void Simulation::Impl::rebuild_contacts() {
     if (d.support[near_i[p]] != 0 && d.support[near_i[p]] == d.support[near_j[p]]) continue;
     near_i[w] = near_i[p]; near_j[w] = near_j[p]; ++w;
   }
+  near_i.resize(w); near_j.resize(w);
   std::vector<PairForce>().swap(c.force);
-  // Union with the bonds. Walked twice: once to count, so that the arrays are sized exactly
-  // (no growth slack per pair), once to fill.
-  auto before = [](int32_t ai, int32_t aj, int32_t bi, int32_t bj) { return ai < bi || (ai == bi && aj < bj); };
-  auto union_with_bonds = [&](auto&& emit) {  // emit(i, j, bond or −1), in (i, j) order
-    const auto nb = static_cast<int32_t>(b.size());
+  // Per disc i, its pairs within reach merged with its old pairs (both sorted by j): an old
+  // pair with a bond stays; one without stays only if still within reach; a new one starts
+  // with no tangential history. The old list holds every bond, so no bond loses its pair.
+  auto merge = [&](auto&& emit) {  // emit(i, j, bond or −1, shear)
     std::size_t p = 0;
-    int32_t q = 0;
-    while (p < w || q < nb) {
-      if (q < nb && (p == w || !before(near_i[p], near_j[p], b.i[q], b.j[q]))) {
-        if (p < w && near_i[p] == b.i[q] && near_j[p] == b.j[q]) ++p;  // within reach as well: one pair
-        emit(b.i[q], b.j[q], q);
-        ++q;
-      } else {
-        emit(near_i[p], near_j[p], -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ii = static_cast<int32_t>(i);
+      int32_t o = c.first[i];
+      const int32_t o_end = c.first[i + 1];
+      while (p < w && near_i[p] == ii) {
+        const int32_t j = near_j[p];
+        for (; o < o_end && c.j[o] < j; ++o)
+          if (c.bond[o] >= 0) emit(ii, c.j[o], c.bond[o], c.shear_force[o]);
+        if (o < o_end && c.j[o] == j) {
+          emit(ii, j, c.bond[o], c.shear_force[o]);
+          ++o;
+        } else {
+          emit(ii, j, -1, 0.0);
+        }
         ++p;
       }
+      for (; o < o_end; ++o)
+        if (c.bond[o] >= 0) emit(ii, c.j[o], c.bond[o], c.shear_force[o]);
     }
   };
   std::size_t np = 0;
-  union_with_bonds([&](int32_t, int32_t, int32_t) { ++np; });
+  merge([&](int32_t, int32_t, int32_t, double) { ++np; });
   if (np > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
     throw std::runtime_error("more than 2^31 Verlet pairs: the model is too large for this build");
   Contacts next;
   next.first.assign(n + 1, 0);
   next.j.resize(np); next.bond.resize(np); next.shear_force.resize(np); next.params.resize(np);
   std::size_t k = 0;
-  union_with_bonds([&](int32_t i, int32_t j, int32_t bond) {
-    // The old pair (i, j), if any: among i's old pairs, sorted by j.
-    double shear = 0.0;
-    if (!c.first.empty()) {
-      const auto from = c.j.begin() + c.first[i], to = c.j.begin() + c.first[i + 1];
-      const auto o = std::lower_bound(from, to, j);
-      if (o != to && *o == j) shear = c.shear_force[static_cast<std::size_t>(o - c.j.begin())];
-    }
+  merge([&](int32_t i, int32_t j, int32_t bond, double shear) {
     ++next.first[static_cast<std::size_t>(i) + 1];
     next.j[k] = j; next.bond[k] = bond; next.shear_force[k] = shear;
     next.params[k] = table.index(d.division[i], d.division[j]);
@@ -321,8 +328,14 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
           b.shear_force[bond] = r.shear;
           if (r.state != state) {
             b.state[bond] = static_cast<uint8_t>(r.state);
-            const int64_t slot = break_count.fetch_add(1, std::memory_order_relaxed);
-            break_buffer[static_cast<std::size_t>(slot)] = bond;
+            const auto slot = static_cast<std::size_t>(break_count.fetch_add(1, std::memory_order_relaxed) - broken_before);
+            const BrokenBond broken{bond, static_cast<int32_t>(ii), jj};
+            if (slot < break_buffer.size()) {
+              break_buffer[slot] = broken;
+            } else {
+#pragma omp critical(mdem_break_overflow)
+              break_overflow.push_back(broken);
+            }
           }
           fn = bn; fs = bs;
         }
@@ -390,19 +403,19 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
   interactions += static_cast<double>(m + touching);  // pore-springs + element springs
 
   // Crack log: bonds that changed state this step, sorted so the order is thread-independent.
-  const int64_t broken_after = break_count.load(std::memory_order_relaxed);
-  if (broken_after > broken_before) {
-    auto first = break_buffer.begin() + broken_before, last = break_buffer.begin() + broken_after;
-    std::sort(first, last);
-    for (auto it = first; it != last; ++it) {
-      const int32_t q = *it;
-      const uint8_t cause = b.state[static_cast<std::size_t>(q)];
-      const int32_t i = b.i[q], j = b.j[q];
-      cracks.push_back({time, q, cause, 0.5 * (d.kin[i].x + d.kin[j].x), 0.5 * (d.kin[i].z + d.kin[j].z)});
-      auto& dc = division_cracks[static_cast<std::size_t>(std::min(d.division[i], d.division[j]))];
+  const int64_t broken = break_count.load(std::memory_order_relaxed) - broken_before;
+  if (broken > 0) {
+    const auto buffered = std::min(static_cast<std::size_t>(broken), break_buffer.size());
+    break_overflow.insert(break_overflow.end(), break_buffer.begin(), break_buffer.begin() + static_cast<std::ptrdiff_t>(buffered));
+    std::sort(break_overflow.begin(), break_overflow.end(), [](const BrokenBond& x, const BrokenBond& y) { return x.bond < y.bond; });
+    for (const BrokenBond& e : break_overflow) {
+      const uint8_t cause = b.state[static_cast<std::size_t>(e.bond)];
+      cracks.push_back({time, e.bond, cause, 0.5 * (d.kin[e.i].x + d.kin[e.j].x), 0.5 * (d.kin[e.i].z + d.kin[e.j].z), e.i, e.j});
+      auto& dc = division_cracks[static_cast<std::size_t>(std::min(d.division[e.i], d.division[e.j]))];
       if (cause == static_cast<uint8_t>(BondState::cracked_tension)) { ++dc[0]; ++cracks_tension; }
       else { ++dc[1]; ++cracks_shear; }
     }
+    break_overflow.clear();
   }
   return worst;
 }
@@ -505,15 +518,32 @@ int64_t Simulation::touching_contacts() const {
   s.c.for_each([&](int32_t, int32_t i, int32_t j) { n += overlapping(s.d.kin[i], s.d.kin[j]); });
   return n;
 }
-double Simulation::bond_normal_force(std::size_t q) const {
-  const Impl& s = *impl_;
-  const auto i = static_cast<std::size_t>(s.b.i[q]), j = static_cast<std::size_t>(s.b.j[q]);
-  const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
-  const double stretch = std::sqrt(dx * dx + dz * dz) - s.b.rest_length[q];
-  const auto state = static_cast<BondState>(s.b.state[q]);
+double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t params) const {
+  const auto q = static_cast<std::size_t>(bond);
+  const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
+  const double stretch = std::sqrt(dx * dx + dz * dz) - b.rest_length[q];
+  const auto state = static_cast<BondState>(b.state[q]);
   if (state != BondState::intact && stretch >= 0.0) return 0.0;  // a crack carries no tension
-  if (state == BondState::intact && stretch > (s.table.rows[s.b.params[q]].beta - 1.0) * s.b.rest_length[q]) return 0.0;
-  return s.table.rows[s.b.params[q]].kn_pore * stretch;
+  if (state == BondState::intact && stretch > (table.rows[params].beta - 1.0) * b.rest_length[q]) return 0.0;
+  return table.rows[params].kn_pore * stretch;
+}
+
+void Simulation::bond_normal_forces(std::vector<double>& out) const {
+  const Impl& s = *impl_;
+  out.resize(s.b.size());
+  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
+    const int32_t bond = s.c.bond[q];
+    if (bond >= 0) out[static_cast<std::size_t>(bond)] = s.bond_normal_force(bond, i, j, s.c.params[q]);
+  });
+}
+
+std::vector<std::array<int32_t, 2>> Simulation::bond_ends() const {
+  const Impl& s = *impl_;
+  std::vector<std::array<int32_t, 2>> ends(s.b.size());
+  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
+    if (s.c.bond[q] >= 0) ends[static_cast<std::size_t>(s.c.bond[q])] = {i, j};
+  });
+  return ends;
 }
 
 double Simulation::contact_normal_force(std::size_t q, int32_t i_disc) const {
@@ -565,12 +595,14 @@ Observables Simulation::observe() const {
   if (s.platen_top != 0) o.platen_displacement = group_dz(s.platen_top) - (s.platen_bottom ? group_dz(s.platen_bottom) : 0.0);
   // Strain energy: ½k·δ² in the normal springs, F_t²/(2k_s) in the tangential ones.
   double se = 0.0;
-  for (std::size_t q = 0; q < s.b.size(); ++q) {
-    const PairParams& p = s.table.rows[s.b.params[q]];
-    const double fn = bond_normal_force(q), fs = s.b.shear_force[q];
+  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {  // the bonds, in bond order
+    const int32_t bond = s.c.bond[q];
+    if (bond < 0) return;
+    const PairParams& p = s.table.rows[s.c.params[q]];
+    const double fn = s.bond_normal_force(bond, i, j, s.c.params[q]), fs = s.b.shear_force[static_cast<std::size_t>(bond)];
     if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
     if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
-  }
+  });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
     if (!overlapping(d.kin[i], d.kin[j])) return;
     const PairParams& p = s.table.rows[s.c.params[q]];
@@ -590,22 +622,24 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   std::vector<double> k_sum(n, 0.0);
   double dmin = std::numeric_limits<double>::max();
   double vmax = 0.0;
-  for (std::size_t q = 0; q < b.size(); ++q) {
-    const PairParams& p = t.rows[b.params[q]];
+  c.for_each([&](int32_t pair, int32_t i, int32_t j) {  // the bonds, in bond order
+    const int32_t q = c.bond[pair];
+    if (q < 0) return;
+    const PairParams& p = t.rows[c.params[pair]];
     const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact;
-    k_sum[static_cast<std::size_t>(b.i[q])] += k;
-    k_sum[static_cast<std::size_t>(b.j[q])] += k;
-    dmin = std::min(dmin, b.rest_length[q]);
+    k_sum[static_cast<std::size_t>(i)] += k;
+    k_sum[static_cast<std::size_t>(j)] += k;
+    dmin = std::min(dmin, b.rest_length[static_cast<std::size_t>(q)]);
     // P-wave speed of a triangular lattice of these springs (docs/calibration.md):
     // E·t = 2√3·kn(kn+ks)/(3kn+ks), ρ_disc·t = m/(π r²), V = sqrt(E t / (ρ t)).
     const double kn = p.kn_pore + p.kn_contact, ks = p.ks_pore + p.ks_contact;
     if (kn > 0.0) {
       const double et = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
-      const double mi = d.mass[b.i[q]], ri = d.kin[b.i[q]].radius;
+      const double mi = d.mass[i], ri = d.kin[i].radius;
       const double rho_t = mi / (std::numbers::pi * ri * ri);
       vmax = std::max(vmax, std::sqrt(et / rho_t));
     }
-  }
+  });
   // Each bond above already counts its element spring (in parallel under compression). Other
   // pairs count where they act now (overlap) or will act at once: unbonded neighbours that
   // (nearly) touch.

@@ -18,6 +18,7 @@ struct CrackEvent {
   int32_t bond;
   uint8_t cause;  // BondState value: 1 tension, 2 shear
   double x, z;    // bond midpoint
+  int32_t i, j;   // the bond's discs
 };
 
 // Quantities of /series in run.h5 at the current time.
@@ -65,8 +66,11 @@ class Simulation {
   Observables observe() const;
   // Non-empty once the watchdog stopped the run: step, disc, position and probable cause.
   const std::string& instability() const;
-  // Spring force of bond q now: N, tension positive, 0 for a crack in tension (eq. 6).
-  double bond_normal_force(std::size_t q) const;
+  // The discs (i, j) of every bond, in bond order (from the Verlet list, which holds them).
+  std::vector<std::array<int32_t, 2>> bond_ends() const;
+  // Spring force of every bond now, into out[bond]: N, tension positive, 0 for a crack in
+  // tension (eq. 6).
+  void bond_normal_forces(std::vector<double>& out) const;
   // Element-spring force of Verlet pair q (whose i is i) now: N, compression positive, 0 when apart.
   double contact_normal_force(std::size_t q, int32_t i) const;
   // Verlet pairs whose discs overlap now (element springs acting).

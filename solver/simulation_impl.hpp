@@ -1,6 +1,7 @@
 // The state behind Simulation, shared by the files that implement it (simulation.cpp:
 // the step; checkpoint.cpp: saving and restoring it). Not part of the public API.
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -32,8 +33,15 @@ struct Simulation::Impl {
   std::vector<CrackEvent> cracks;
   std::vector<std::array<int64_t, 2>> division_cracks;
   int64_t cracks_tension = 0, cracks_shear = 0;
-  std::vector<int32_t> break_buffer;  // bonds broken in this step (capacity M: each breaks once)
-  std::atomic<int64_t> break_count{0};
+  // Bonds broken in this step: a buffer of fixed size that the pair loop fills without locks,
+  // and an overflow list (locked, allocating) for the rare step that breaks more.
+  struct BrokenBond {
+    int32_t bond, i, j;
+  };
+  std::vector<BrokenBond> break_buffer;
+  std::vector<BrokenBond> break_overflow;
+  std::atomic<int64_t> break_count{0};  // bonds broken since t = 0
+  void size_break_buffer() { break_buffer.assign(std::min<std::size_t>(b.size(), 4096 + b.size() / 128), {}); }
   std::string instability;
   int ground_group = 0, platen_top = 0, platen_bottom = 0;
   std::vector<int32_t> top_discs, left_discs, right_discs;
@@ -48,6 +56,8 @@ struct Simulation::Impl {
   // Forces of the current positions; with second_half_kick, also the step's closing half kick.
   // Returns the largest step_fraction after that kick (0 without it).
   double compute_forces(bool second_half_kick);
+  // Spring force of bond `bond`, the pair (i, j) with parameters `params` (bond_normal_forces).
+  double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t params) const;
   // worst: the largest step_fraction of this step, reduced in the last kick.
   bool watchdog(double worst);
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with

@@ -37,16 +37,15 @@ struct Discs {
 // Values written to run.h5 (bond_state); keep them stable.
 enum class BondState : uint8_t { intact = 0, cracked_tension = 1, cracked_shear = 2 };
 
-// Pore-springs created at t = 0 (eq. 3–5); never added or removed afterwards, sorted by (i, j).
-// Their forces are evaluated with their pair of the Verlet list (Contacts::bond).
+// Pore-springs created at t = 0 (eq. 3–5); never added or removed afterwards, numbered in (i, j)
+// order. Their discs, parameters and forces are those of their pair in the Verlet list
+// (Contacts::bond), which holds every bond.
 struct Bonds {
-  std::vector<int32_t> i, j;              // i < j
   std::vector<double> rest_length;        // L_ij [m]
   std::vector<double> shear_force;        // tangential spring force, local frame [N]
   std::vector<uint8_t> state;             // BondState
-  std::vector<uint16_t> params;           // index into the pair-parameter table
 
-  std::size_t size() const { return i.size(); }
+  std::size_t size() const { return rest_length.size(); }
 };
 
 // The Verlet list: every pair that carries a pore-spring plus every pair closer than

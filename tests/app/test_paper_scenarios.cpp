@@ -68,11 +68,10 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   ASSERT_TRUE(r.stable) << r.sim->instability();
   const auto& s = *r.sim;
   const auto& d = s.discs();
-  const auto& b = s.bonds();
   ASSERT_GT(s.cracks().size(), 50u);
   int horizontal = 0, tension = 0;
   for (const auto& c : s.cracks()) {
-    const auto i = b.i[c.bond], j = b.j[c.bond];
+    const auto i = c.i, j = c.j;
     const double dx = std::abs(d.x0[j] - d.x0[i]), dz = std::abs(d.z0[j] - d.z0[i]);
     horizontal += dx > dz;
     tension += c.cause == static_cast<uint8_t>(solver::BondState::cracked_tension);

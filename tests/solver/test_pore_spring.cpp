@@ -12,6 +12,12 @@ using namespace mdem;
 
 namespace {
 
+double bond_force(const solver::Simulation& sim, std::size_t bond) {
+  std::vector<double> f;
+  sim.bond_normal_forces(f);
+  return f.at(bond);
+}
+
 // Disc 0 held fixed (group "anchor"), disc 1 moved at a constant velocity (group "pull").
 solver::Model pulled_pair(double vx, double vz, const solver::Material& mat, double r) {
   solver::Model model;
@@ -44,7 +50,7 @@ TEST(PoreSpring, BreaksByTensionAtTheRightStep) {
   ASSERT_EQ(sim.cracks().size(), 1u);
   EXPECT_EQ(sim.steps(), expected);
   EXPECT_EQ(sim.cracks()[0].cause, static_cast<uint8_t>(solver::BondState::cracked_tension));
-  EXPECT_EQ(sim.bond_normal_force(0), 0.0);
+  EXPECT_EQ(bond_force(sim, 0), 0.0);
 }
 
 TEST(PoreSpring, BreaksByShearAtCoulombLimitAndKeepsTauC) {
@@ -103,6 +109,6 @@ TEST(PoreSpring, CrackedSpringInSimulationCarriesNoTension) {
   solver::Simulation sim(std::move(model));
   while (sim.cracks().empty()) ASSERT_TRUE(sim.step());
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(sim.step());
-  EXPECT_EQ(sim.bond_normal_force(0), 0.0);  // in tension: nothing
+  EXPECT_EQ(bond_force(sim, 0), 0.0);  // in tension: nothing
   EXPECT_NE(sim.bonds().state[0], 0);
 }
