@@ -41,7 +41,7 @@ struct Simulation::Impl {
   std::vector<BrokenBond> break_buffer;
   std::vector<BrokenBond> break_overflow;
   std::atomic<int64_t> break_count{0};  // bonds broken since t = 0
-  void size_break_buffer() { break_buffer.assign(std::min<std::size_t>(b.size(), 4096 + b.size() / 128), {}); }
+  void size_break_buffer() { break_buffer.assign(std::min<std::size_t>(b.size(), 64 + b.size() / 128), {}); }
   std::string instability;
   int ground_group = 0, platen_top = 0, platen_bottom = 0;
   std::vector<int32_t> top_discs, left_discs, right_discs;

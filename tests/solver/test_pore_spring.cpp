@@ -112,3 +112,40 @@ TEST(PoreSpring, CrackedSpringInSimulationCarriesNoTension) {
   EXPECT_EQ(bond_force(sim, 0), 0.0);  // in tension: nothing
   EXPECT_NE(sim.bonds().state[0], 0);
 }
+
+// More bonds breaking in one step than the pair loop's lock-free buffer holds (64 + M/128):
+// 300 identical pulled pairs, far apart, crack in the same step. Every crack is logged once,
+// in bond order, with its discs, whatever the thread count.
+TEST(PoreSpring, ManyBreaksInOneStepAreAllLoggedOnceInBondOrder) {
+  const double r = 0.005, v = 0.013;
+  solver::Material mat = fixtures::stiff_material(1e7, 1e6);
+  mat.beta = 1.001;
+  std::vector<std::vector<solver::CrackEvent>> logs;
+  for (int threads : {1, 2}) {
+    solver::Model model = pulled_pair(v, 0.0, mat, r);
+    auto& a = model.assembly;
+    const int pairs = 300;
+    for (int k = 1; k < pairs; ++k) {  // copies of the pair, 1 m apart: dx, dz bit-identical to the first's
+      a.add(0.0, static_cast<double>(k), r, a.division[0], a.support[0]);
+      a.add(2.0 * r, static_cast<double>(k), r, a.division[1], a.support[1]);
+    }
+    model.settings.threads = threads;
+    solver::Simulation sim(std::move(model));
+    ASSERT_EQ(sim.bonds().size(), static_cast<std::size_t>(pairs));
+    while (sim.cracks().empty() && sim.steps() < 100000) ASSERT_TRUE(sim.step());
+    const auto& cracks = sim.cracks();
+    ASSERT_EQ(cracks.size(), static_cast<std::size_t>(pairs)) << "all in one step";
+    const auto ends = sim.bond_ends();
+    for (std::size_t q = 0; q < cracks.size(); ++q) {
+      EXPECT_EQ(cracks[q].bond, static_cast<int32_t>(q));
+      EXPECT_EQ(cracks[q].i, ends[q][0]);
+      EXPECT_EQ(cracks[q].j, ends[q][1]);
+      EXPECT_EQ(cracks[q].time, cracks[0].time);
+    }
+    logs.push_back(cracks);
+  }
+  for (std::size_t q = 0; q < logs[0].size(); ++q) {
+    EXPECT_EQ(logs[0][q].x, logs[1][q].x);
+    EXPECT_EQ(logs[0][q].z, logs[1][q].z);
+  }
+}
