@@ -81,9 +81,12 @@ class EnergyWatch {
     }
     acc.last_time = sim.time();
     double drop = 0.0;
-    if (gravity_ != 0.0)
+    if (gravity_ != 0.0) {
+      double height = 0.0;
       for (std::size_t k = 0; k < d.size(); ++k)
-        if (d.support[k] == 0) drop += d.mass[k] * (d.z0[k] - d.kin[k].z);
+        if (d.support[k] == 0) height += d.mass[k] * d.kin[k].z;
+      drop = sim.initial_mass_height() - height;
+    }
     const double available = acc.initial + acc.support_work + acc.body_work + gravity_ * drop;
     const bool runaway = !std::isfinite(o.kinetic_energy) ||
                          (std::isfinite(available) && o.kinetic_energy > kFactor * std::max(available, 0.0) + floor_);

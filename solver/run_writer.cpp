@@ -210,10 +210,11 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   for (std::size_t k = 0; k < w.n; ++k) radius[k] = d.kin[k].radius;
   f.write("/particles/radius", radius);
   f.write("/particles/mass", d.mass);
-  f.write("/particles/division", d.division);
-  f.write("/particles/support", d.support);
+  f.write("/particles/division", std::vector<int32_t>(d.division.begin(), d.division.end()));
+  f.write("/particles/support", std::vector<int32_t>(d.support.begin(), d.support.end()));
+  const std::vector<std::array<double, 2>> initial = sim.initial_positions();
   std::vector<double> xz(2 * w.n);
-  for (std::size_t k = 0; k < w.n; ++k) { xz[2 * k] = d.x0[k]; xz[2 * k + 1] = d.z0[k]; }
+  for (std::size_t k = 0; k < w.n; ++k) { xz[2 * k] = initial[k][0]; xz[2 * k + 1] = initial[k][1]; }
   f.write("/particles/initial_position", xz, {w.n, 2});
   const std::vector<std::array<int32_t, 2>> ends = sim.bond_ends();
   std::vector<int32_t> bond_i(w.m), bond_j(w.m), bond_division(w.m), conn(2 * w.m);

@@ -44,11 +44,20 @@ void Simulation::Impl::setup() {
   gravity = model.loads.gravity;
   damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
 
-  // The per-disc geometry moves into d (x0, z0, radius, division, support); the model keeps
+  // The per-disc geometry moves into d (kin, division, support); the model keeps
   // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
   fingerprint = model_fingerprint(model);
-  d.division = a.division; d.support = a.support;
-  d.x0 = a.x; d.z0 = a.z;
+  if (a.division_names.size() > kMaxDivisions || a.support_names.size() > kMaxSupportGroups)
+    throw std::invalid_argument("a model has at most " + std::to_string(kMaxDivisions) + " divisions and " +
+                                std::to_string(kMaxSupportGroups) + " support groups");
+  d.division.resize(n); d.support.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (a.division[k] < 0 || static_cast<std::size_t>(a.division[k]) >= a.division_names.size() || a.support[k] < 0 ||
+        static_cast<std::size_t>(a.support[k]) > a.support_names.size())
+      throw std::invalid_argument("disc " + std::to_string(k) + " names a division or support group that does not exist");
+    d.division[k] = static_cast<uint16_t>(a.division[k]);
+    d.support[k] = static_cast<uint8_t>(a.support[k]);
+  }
   d.x_ref.assign(a.x.begin(), a.x.end()); d.z_ref.assign(a.z.begin(), a.z.end());
   d.phi.assign(n, 0.0);
   d.fx.assign(n, 0.0); d.fz.assign(n, 0.0); d.moment.assign(n, 0.0);
@@ -91,8 +100,14 @@ void Simulation::Impl::setup() {
   size_break_buffer();
 
   ground_group = group_named(a, "ground");
-  for (std::size_t k = 0; k < n; ++k)
-    if (d.support[k] != 0) support_discs.push_back(static_cast<int32_t>(k));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (d.support[k] == 0) {
+      initial_mass_height += d.mass[k] * d.kin[k].z;
+    } else {
+      support_discs.push_back(static_cast<int32_t>(k));
+      support_origin.push_back({d.kin[k].x, d.kin[k].z});
+    }
+  }
   platen_top = group_named(a, "platen_top");
   platen_bottom = group_named(a, "platen_bottom");
 
@@ -107,12 +122,18 @@ void Simulation::Impl::setup() {
   const double zlo = zmin + 0.25 * (zmax - zmin), zhi = zmin + 0.75 * (zmax - zmin);
   for (std::size_t k = 0; k < n; ++k) {
     if (d.support[k] != 0) continue;
-    const auto id = static_cast<int32_t>(k);
-    if (d.kin[k].z > zmax - 1.5 * rmax) top_discs.push_back(id);
+    const ReferenceDisc here{static_cast<int32_t>(k), d.kin[k].x, d.kin[k].z};
+    if (d.kin[k].z > zmax - 1.5 * rmax) top_discs.push_back(here);
     if (d.kin[k].z >= zlo && d.kin[k].z <= zhi) {
-      if (d.kin[k].x < xmin + 1.5 * rmax) left_discs.push_back(id);
-      if (d.kin[k].x > xmax - 1.5 * rmax) right_discs.push_back(id);
+      if (d.kin[k].x < xmin + 1.5 * rmax) left_discs.push_back(here);
+      if (d.kin[k].x > xmax - 1.5 * rmax) right_discs.push_back(here);
     }
+  }
+  for (std::size_t s = 0; s < support_discs.size(); ++s) {  // the first disc of each platen
+    const int32_t k = support_discs[s];
+    const ReferenceDisc here{k, support_origin[s][0], support_origin[s][1]};
+    if (platen_top != 0 && d.support[k] == platen_top && platen_top_disc.disc < 0) platen_top_disc = here;
+    if (platen_bottom != 0 && d.support[k] == platen_bottom && platen_bottom_disc.disc < 0) platen_bottom_disc = here;
   }
   width0 = std::max(xmax - xmin, 1e-12);
   double bxmin = n == 0 ? 0 : d.kin[0].x, bxmax = bxmin, bzmin = n == 0 ? 0 : d.kin[0].z, bzmax = bzmin;
@@ -251,12 +272,13 @@ void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
   const double h = t_next - t_now;
   const double ux0 = ground_moves ? L.ground.x.disp_at(t_now) : 0.0;
   const double uz0 = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_now) : 0.0;
-  for (const int32_t k : support_discs) {
+  for (std::size_t s = 0; s < support_discs.size(); ++s) {
+    const int32_t k = support_discs[s];
     const int g = d.support[k];
     SupportMotion sm;
     if (static_cast<std::size_t>(g) <= L.supports.size()) sm = L.supports[static_cast<std::size_t>(g - 1)];
     else if (g == ground_group) sm.kind = SupportMotion::Kind::ground;
-    double px = d.x0[k], pz = d.z0[k], vx = 0.0, vz = 0.0;
+    double px = support_origin[s][0], pz = support_origin[s][1], vx = 0.0, vz = 0.0;
     if (sm.kind == SupportMotion::Kind::ground) {
       px += ux; pz += uz;
       if (h > 0.0) { vx = (ux - ux0) / h; vz = (uz - uz0) / h; }
@@ -512,6 +534,15 @@ const std::vector<CrackEvent>& Simulation::cracks() const { return impl_->cracks
 const std::vector<std::array<int64_t, 2>>& Simulation::division_cracks() const { return impl_->division_cracks; }
 const std::string& Simulation::instability() const { return impl_->instability; }
 int64_t Simulation::neighbour_rebuilds() const { return impl_->rebuilds; }
+double Simulation::initial_mass_height() const { return impl_->initial_mass_height; }
+std::vector<std::array<double, 2>> Simulation::initial_positions() const {
+  const Impl& s = *impl_;
+  if (s.steps != 0) throw std::logic_error("initial_positions() after the first step: they are not kept");
+  std::vector<std::array<double, 2>> xz(s.d.size());
+  for (std::size_t k = 0; k < xz.size(); ++k) xz[k] = {s.d.kin[k].x, s.d.kin[k].z};
+  for (std::size_t k = 0; k < s.support_discs.size(); ++k) xz[static_cast<std::size_t>(s.support_discs[k])] = s.support_origin[k];
+  return xz;
+}
 int64_t Simulation::touching_contacts() const {
   const Impl& s = *impl_;
   int64_t n = 0;
@@ -578,21 +609,17 @@ Observables Simulation::observe() const {
   o.kinetic_energy = ke;
   if (!s.top_discs.empty()) {
     double sum = 0.0;
-    for (int32_t k : s.top_discs) sum += d.kin[k].x - d.x0[k];
+    for (const auto& r : s.top_discs) sum += d.kin[r.disc].x - r.x0;
     o.top_displacement = sum / static_cast<double>(s.top_discs.size()) - o.ground_displacement;
   }
   if (!s.left_discs.empty() && !s.right_discs.empty()) {
     double l = 0.0, r = 0.0;
-    for (int32_t k : s.left_discs) l += d.kin[k].x - d.x0[k];
-    for (int32_t k : s.right_discs) r += d.kin[k].x - d.x0[k];
+    for (const auto& e : s.left_discs) l += d.kin[e.disc].x - e.x0;
+    for (const auto& e : s.right_discs) r += d.kin[e.disc].x - e.x0;
     o.lateral_strain = (r / static_cast<double>(s.right_discs.size()) - l / static_cast<double>(s.left_discs.size())) / s.width0;
   }
-  auto group_dz = [&](int g) {
-    for (std::size_t k = 0; k < d.size(); ++k)
-      if (d.support[k] == g) return d.z0[k] - d.kin[k].z;
-    return 0.0;
-  };
-  if (s.platen_top != 0) o.platen_displacement = group_dz(s.platen_top) - (s.platen_bottom ? group_dz(s.platen_bottom) : 0.0);
+  auto drop = [&](const Impl::ReferenceDisc& r) { return r.disc < 0 ? 0.0 : r.z0 - d.kin[r.disc].z; };
+  if (s.platen_top != 0) o.platen_displacement = drop(s.platen_top_disc) - drop(s.platen_bottom_disc);
   // Strain energy: ½k·δ² in the normal springs, F_t²/(2k_s) in the tangential ones.
   double se = 0.0;
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {  // the bonds, in bond order

@@ -39,6 +39,10 @@ struct TimeStepChoice {
   std::string criterion;
 };
 
+// Limits of the compact per-disc and per-pair indices.
+inline constexpr std::size_t kMaxDivisions = 181;      // D² pair-table rows fit 15 bits
+inline constexpr std::size_t kMaxSupportGroups = 255;  // one byte per disc
+
 class Simulation {
  public:
   explicit Simulation(Model model);
@@ -54,7 +58,7 @@ class Simulation {
   double dt() const;
   const TimeStepChoice& time_step() const;
   // The model as given, except its per-disc geometry (assembly x, z, radius, division,
-  // support), which the simulation holds in discs() (x0, z0, radius, division, support).
+  // support), which the simulation holds in discs() (kin, division, support).
   const Model& model() const;
   const Discs& discs() const;
   const Bonds& bonds() const;
@@ -78,6 +82,10 @@ class Simulation {
   // Mean number of bonds + touching contacts evaluated per step so far.
   double mean_interactions() const;
   int64_t neighbour_rebuilds() const;
+  // Σ m·z of the free discs at t = 0 [kg·m]: gravity has done g·(this − Σ m·z now) of work.
+  double initial_mass_height() const;
+  // Every disc's initial position; only before the first step (they are not kept after).
+  std::vector<std::array<double, 2>> initial_positions() const;
 
  private:
   struct Impl;

@@ -2,6 +2,7 @@
 // the step; checkpoint.cpp: saving and restoring it). Not part of the public API.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -44,8 +45,16 @@ struct Simulation::Impl {
   void size_break_buffer() { break_buffer.assign(std::min<std::size_t>(b.size(), 64 + b.size() / 128), {}); }
   std::string instability;
   int ground_group = 0, platen_top = 0, platen_bottom = 0;
-  std::vector<int32_t> top_discs, left_discs, right_discs;
+  // Discs whose displacement the series report, with their initial position.
+  struct ReferenceDisc {
+    int32_t disc = -1;
+    double x0 = 0.0, z0 = 0.0;
+  };
+  std::vector<ReferenceDisc> top_discs, left_discs, right_discs;
+  ReferenceDisc platen_top_disc, platen_bottom_disc;
   std::vector<int32_t> support_discs;  // discs with prescribed motion, in index order
+  std::vector<std::array<double, 2>> support_origin;  // their initial positions
+  double initial_mass_height = 0.0;   // Σ m·z of the free discs at t = 0
   double width0 = 1.0;
   double box_xmin = 0, box_xmax = 0, box_zmin = 0, box_zmax = 0;
 

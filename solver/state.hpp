@@ -20,16 +20,16 @@ struct PairForce {
   double fx, fz, fs;
 };
 
-// One index per disc, SI units; 136 bytes per disc.
+// One index per disc, SI units; 115 bytes per disc. Initial positions are not kept (the run
+// file has them; the simulation keeps the supports' and its reference discs').
 struct Discs {
   std::vector<Kinematics> kin;            // x, z, vx, vz, omega, radius
   std::vector<double> phi;                // rotation [rad, counter-clockwise]
   std::vector<double> fx, fz, moment;     // resultant force [N] and moment [N·m] on the disc
   std::vector<double> mass, inv_mass, inv_inertia;  // inertia = m r²/2; inverses 0 for supports
-  std::vector<double> x0, z0;             // initial position (support motion, output)
   std::vector<float> x_ref, z_ref;        // position at the last neighbour rebuild (skin test; µm is plenty)
-  std::vector<int32_t> division;
-  std::vector<int32_t> support;           // 0 free, g > 0 support group g (prescribed motion)
+  std::vector<uint16_t> division;
+  std::vector<uint8_t> support;           // 0 free, g > 0 support group g (prescribed motion)
 
   std::size_t size() const { return kin.size(); }
 };

@@ -17,6 +17,7 @@ const std::string kScenarios = std::string(MDEM_SOURCE_DIR) + "/scenarios";
 
 struct Ran {
   std::unique_ptr<solver::Simulation> sim;
+  std::vector<std::array<double, 2>> initial;  // every disc's position at t = 0
   bool stable = true;
 };
 
@@ -28,6 +29,7 @@ Ran run_scenario(const std::string& file, double duration, Stop stop) {
   sc.model.settings.threads = 1;  // ctest runs tests side by side: one thread each
   Ran r;
   r.sim = std::make_unique<solver::Simulation>(std::move(sc.model));
+  r.initial = r.sim->initial_positions();
   while (r.sim->time() < duration && !stop(*r.sim))
     if (!(r.stable = r.sim->step())) break;
   return r;
@@ -67,12 +69,12 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   Ran r = run_scenario("paper/fig4-specimen-compression.yaml", 6e-3);
   ASSERT_TRUE(r.stable) << r.sim->instability();
   const auto& s = *r.sim;
-  const auto& d = s.discs();
   ASSERT_GT(s.cracks().size(), 50u);
   int horizontal = 0, tension = 0;
   for (const auto& c : s.cracks()) {
-    const auto i = c.i, j = c.j;
-    const double dx = std::abs(d.x0[j] - d.x0[i]), dz = std::abs(d.z0[j] - d.z0[i]);
+    const auto& a = r.initial[static_cast<std::size_t>(c.i)];
+    const auto& b = r.initial[static_cast<std::size_t>(c.j)];
+    const double dx = std::abs(b[0] - a[0]), dz = std::abs(b[1] - a[1]);
     horizontal += dx > dz;
     tension += c.cause == static_cast<uint8_t>(solver::BondState::cracked_tension);
   }

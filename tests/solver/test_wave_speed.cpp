@@ -35,6 +35,7 @@ double measured_speed(double kn, double ks, double* spacing, double* mass) {
   const int s1 = row * nx + 100, s2 = row * nx + 300;
   double t1 = -1.0, t2 = -1.0;
   const auto& disc = sim.discs();
+  const double x1 = disc.kin[s1].x, x2 = disc.kin[s2].x;  // at t = 0
   while (t2 < 0.0 && sim.steps() < 2'000'000) {
     EXPECT_TRUE(sim.step());
     if (t1 < 0.0 && disc.kin[s1].vx >= 0.5 * v) t1 = sim.time();
@@ -42,7 +43,7 @@ double measured_speed(double kn, double ks, double* spacing, double* mass) {
   }
   *spacing = d;
   *mass = disc.mass[s1];
-  return (disc.x0[s2] - disc.x0[s1]) / (t2 - t1);
+  return (x2 - x1) / (t2 - t1);
 }
 
 }  // namespace
