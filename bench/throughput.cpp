@@ -83,7 +83,7 @@ void print_memory(const solver::Simulation& sim) {
   const solver::Contacts& c = sim.contacts();
   const solver::Assembly& a = sim.model().assembly;
   const double discs = bytes(d.kin) + bytes(d.phi) + bytes(d.fx) + bytes(d.fz) + bytes(d.moment) + bytes(d.mass) +
-                       bytes(d.inv_mass) + bytes(d.inv_inertia) + bytes(d.x_ref) +
+                       bytes(d.inv_inertia) + bytes(d.x_ref) +
                        bytes(d.z_ref) + bytes(d.division) + bytes(d.support);
   const double bonds = bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state);
   const double pairs = bytes(c.first) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +

@@ -61,7 +61,7 @@ void Simulation::Impl::setup() {
   d.x_ref.assign(a.x.begin(), a.x.end()); d.z_ref.assign(a.z.begin(), a.z.end());
   d.phi.assign(n, 0.0);
   d.fx.assign(n, 0.0); d.fz.assign(n, 0.0); d.moment.assign(n, 0.0);
-  d.mass.resize(n); d.inv_mass.resize(n); d.inv_inertia.resize(n); d.kin.resize(n);
+  d.mass.resize(n); d.inv_inertia.resize(n); d.kin.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
     const double rho_disc = m.density / m.packing_fraction;  // keeps the mass per area ρ·t
@@ -69,7 +69,6 @@ void Simulation::Impl::setup() {
     d.mass[k] = rho_disc * std::numbers::pi * r * r * t;
     if (k < model.added_mass.size()) d.mass[k] += model.added_mass[k];
     const bool free = a.support[k] == 0;
-    d.inv_mass[k] = free ? 1.0 / d.mass[k] : 0.0;
     d.inv_inertia[k] = free ? 2.0 / (d.mass[k] * r * r) : 0.0;
     d.kin[k] = {a.x[k], a.z[k], 0.0, 0.0, 0.0, r};
   }
@@ -200,6 +199,7 @@ void Simulation::Impl::create_bonds() {
 // the search's scratch after, so that neither sits in the peak nor stays between rebuilds.
 void Simulation::Impl::rebuild_contacts() {
   const std::size_t n = d.size();
+  pair_inc = Incidence{};  // rebuilt at the end
   std::vector<int32_t> near_i, near_j;
   grid.pairs_within(d, 1.0, skin, near_i, near_j);
   grid.release();
@@ -414,8 +414,9 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
       // reads these velocities.
       if (second_half_kick && free) {
         Kinematics& v = d.kin[k];
-        v.vx = (v.vx + 0.5 * h * fx * d.inv_mass[k]) * shrink;
-        v.vz = (v.vz + 0.5 * h * fz * d.inv_mass[k]) * shrink;
+        const double inv_mass = inverse_mass(v, d.inv_inertia[k]);
+        v.vx = (v.vx + 0.5 * h * fx * inv_mass) * shrink;
+        v.vz = (v.vz + 0.5 * h * fz * inv_mass) * shrink;
         v.omega = (v.omega + 0.5 * h * moment * d.inv_inertia[k]) * shrink;
         worst = std::max(worst, step_fraction(k));
       }
@@ -494,8 +495,9 @@ bool Simulation::step() {
     for (int64_t k = begin; k < end; ++k) {
       if (d.support[k] != 0) continue;
       Kinematics& q = d.kin[k];
-      q.vx += 0.5 * h * (d.fx[k] * d.inv_mass[k] - c * q.vx);
-      q.vz += 0.5 * h * (d.fz[k] * d.inv_mass[k] - c * q.vz);
+      const double inv_mass = inverse_mass(q, d.inv_inertia[k]);
+      q.vx += 0.5 * h * (d.fx[k] * inv_mass - c * q.vx);
+      q.vz += 0.5 * h * (d.fz[k] * inv_mass - c * q.vz);
       q.omega += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * q.omega);
       q.x += h * q.vx;
       q.z += h * q.vz;

@@ -20,13 +20,13 @@ struct PairForce {
   double fx, fz, fs;
 };
 
-// One index per disc, SI units; 115 bytes per disc. Initial positions are not kept (the run
+// One index per disc, SI units; 107 bytes per disc. Initial positions are not kept (the run
 // file has them; the simulation keeps the supports' and its reference discs').
 struct Discs {
   std::vector<Kinematics> kin;            // x, z, vx, vz, omega, radius
   std::vector<double> phi;                // rotation [rad, counter-clockwise]
   std::vector<double> fx, fz, moment;     // resultant force [N] and moment [N·m] on the disc
-  std::vector<double> mass, inv_mass, inv_inertia;  // inertia = m r²/2; inverses 0 for supports
+  std::vector<double> mass, inv_inertia;  // inertia = m r²/2; inverse 0 for supports (see inverse_mass)
   std::vector<float> x_ref, z_ref;        // position at the last neighbour rebuild (skin test; µm is plenty)
   std::vector<uint16_t> division;
   std::vector<uint8_t> support;           // 0 free, g > 0 support group g (prescribed motion)
@@ -76,6 +76,9 @@ struct Incidence {
   std::vector<int32_t> offset;            // [N + 1]
   std::vector<int32_t> pair;
 };
+
+// 1/m from 1/I = 2/(m r²): two multiplications instead of 8 bytes per disc; 0 for supports.
+inline double inverse_mass(const Kinematics& k, double inv_inertia) { return 0.5 * k.radius * k.radius * inv_inertia; }
 
 // Whether the element spring of a pair acts: the discs overlap (the pair loop's test).
 inline bool overlapping(const Kinematics& a, const Kinematics& b) {
