@@ -6,7 +6,9 @@
 // the named scenarios of scenarios/bench/ (`wall`: random-packed masonry wall under a sine,
 // ~2·10⁴ discs, cracking; `specimen`: a specimen compressed through failure).
 //   build/bench/mdem_bench_throughput [--cases lattice:10000,lattice:100000,wall,specimen]
-//                                  [--threads 1,2] [--steps 2000] [--memory]
+//                                  [--threads 1,2] [--steps 2000] [--memory] [--skin M]
+// --skin M overrides the Verlet skin [m]: a small one forces neighbour rebuilds, whose
+// transient memory then shows in the peak RSS (the lattice cases rebuild rarely otherwise).
 // Each case runs in a fresh process when given alone, so the RSS column is that case's own.
 #include <malloc.h>
 #include <sys/resource.h>
@@ -106,13 +108,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> threads{"1", "2"};
   long steps = 2000;
   bool memory = false;
-  const char* usage = "usage: %s [--cases lattice:N,wall,specimen] [--threads 1,2] [--steps S] [--memory]\n";
+  double skin = 0.0;  // 0: the model's own
+  const char* usage = "usage: %s [--cases lattice:N,wall,specimen] [--threads 1,2] [--steps S] [--memory] [--skin M]\n";
   for (int a = 1; a < argc; ++a) {
     const bool has_value = a + 1 < argc;
     if (!std::strcmp(argv[a], "--memory")) memory = true;
     else if (has_value && !std::strcmp(argv[a], "--cases")) cases = split(argv[++a]);
     else if (has_value && !std::strcmp(argv[a], "--threads")) threads = split(argv[++a]);
     else if (has_value && !std::strcmp(argv[a], "--steps")) steps = std::stol(argv[++a]);
+    else if (has_value && !std::strcmp(argv[a], "--skin")) skin = std::stod(argv[++a]);
     else {
       std::fprintf(stderr, usage, argv[0]);
       return 2;
@@ -132,6 +136,7 @@ int main(int argc, char** argv) {
         model = app::load_scenario(file).model;
       }
       model.settings.threads = std::stoi(th);
+      if (skin > 0.0) model.settings.skin = skin;
       solver::Simulation sim(std::move(model));
       for (int k = 0; k < 50; ++k) sim.step();  // warm caches and the Verlet list
       const double inter0 = sim.mean_interactions() * static_cast<double>(sim.steps() + 1);

@@ -3,14 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace mdem::solver {
 
 void CellGrid::pairs_within(const Discs& d, double scale, double extra,
-                            std::vector<int32_t>& out_i, std::vector<int32_t>& out_j) {
-  out_i.clear();
-  out_j.clear();
+                            std::vector<int32_t>& first, std::vector<int32_t>& out_j) {
   const std::size_t n = d.size();
+  first.assign(n + 1, 0);
+  out_j.clear();
   if (n < 2) return;
   double xmin = d.kin[0].x, xmax = d.kin[0].x, zmin = d.kin[0].z, zmax = d.kin[0].z, rmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -73,16 +75,15 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
   for (std::size_t a = 0; a < n; ++a) {
     neighbours_of(a);
     total += found.size();
+    if (total > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
+      throw std::runtime_error("more than 2^31 neighbour pairs: the model is too large for this build");
+    first[a + 1] = static_cast<int32_t>(total);
   }
-  out_i.reserve(total);
   out_j.reserve(total);
   for (std::size_t a = 0; a < n; ++a) {
     neighbours_of(a);
     std::sort(found.begin(), found.end());
-    for (int32_t b : found) {
-      out_i.push_back(static_cast<int32_t>(a));
-      out_j.push_back(b);
-    }
+    out_j.insert(out_j.end(), found.begin(), found.end());
   }
 }
 

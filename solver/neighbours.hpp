@@ -10,10 +10,10 @@ namespace mdem::solver {
 
 class CellGrid {
  public:
-  // Pairs (i < j) with |x_i − x_j| < (r_i + r_j)·scale + extra, sorted by (i, j), appended to out_i/out_j.
-  // Reuses its buffers, so repeated builds allocate only when the model grows denser.
+  // Pairs (i < j) with |x_i − x_j| < (r_i + r_j)·scale + extra, by i (CSR: disc i's are
+  // out_j[first[i]] … out_j[first[i+1] − 1], sorted by j). Exact-size output.
   void pairs_within(const Discs& d, double scale, double extra,
-                    std::vector<int32_t>& out_i, std::vector<int32_t>& out_j);
+                    std::vector<int32_t>& first, std::vector<int32_t>& out_j);
   // Frees the buffers (~14 bytes per disc) until the next build.
   void release();
 

@@ -158,10 +158,11 @@ void Simulation::Impl::setup() {
 void Simulation::Impl::create_bonds() {
   double alpha_max = 1.0;
   for (const PairParams& p : table.rows) alpha_max = std::max(alpha_max, p.alpha);
-  std::vector<int32_t> pi, pj;
-  grid.pairs_within(d, alpha_max, 0.0, pi, pj);
-  auto bonds_here = [&](std::size_t p) {
-    const int32_t i = pi[p], j = pj[p];
+  std::vector<int32_t> near_first, near_j;
+  grid.pairs_within(d, alpha_max, 0.0, near_first, near_j);
+  grid.release();
+  const std::size_t n = d.size();
+  auto bonds_here = [&](std::size_t i, int32_t j) {
     if (d.support[i] != 0 && d.support[i] == d.support[j]) return false;  // moves as one: never strained
     const PairParams& pp = table.at(d.division[i], d.division[j]);
     if (!pp.bonded) return false;
@@ -170,23 +171,23 @@ void Simulation::Impl::create_bonds() {
   };
   // The first Verlet list holds just the bonds; rebuild_contacts() adds the pairs within reach.
   std::size_t count = 0;
-  for (std::size_t p = 0; p < pi.size(); ++p) count += bonds_here(p);
-  const std::size_t n = d.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) count += bonds_here(i, near_j[p]);
   c = Contacts{};
   c.first.assign(n + 1, 0);
-  c.j.reserve(count); c.bond.reserve(count); c.params.reserve(count); c.shear_force.assign(count, 0.0);
+  c.j.reserve(count); c.bond.reserve(count); c.shear_force.assign(count, 0.0);
   b.rest_length.reserve(count);
-  for (std::size_t p = 0; p < pi.size(); ++p) {
-    if (!bonds_here(p)) continue;
-    const int32_t i = pi[p], j = pj[p];
-    const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
-    ++c.first[static_cast<std::size_t>(i) + 1];
-    c.j.push_back(j);
-    c.bond.push_back(static_cast<int32_t>(b.rest_length.size()));
-    c.params.push_back(table.index(d.division[i], d.division[j]));
-    b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
+      const int32_t j = near_j[p];
+      if (!bonds_here(i, j)) continue;
+      const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
+      c.j.push_back(j);
+      c.bond.push_back(static_cast<int32_t>(b.rest_length.size()));
+      b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
+    }
+    c.first[i + 1] = static_cast<int32_t>(c.j.size());
   }
-  for (std::size_t a = 0; a < n; ++a) c.first[a + 1] += c.first[a];
   b.shear_force.assign(count, 0.0);
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
 }
@@ -194,66 +195,75 @@ void Simulation::Impl::create_bonds() {
 // New Verlet list: the pairs within reach now, merged with the bonds, so that every
 // pore-spring keeps its pair even after its discs have moved apart. The element springs'
 // tangential history is carried over by (i, j) from the old list.
-// Memory over reuse: the new list is built in exact-size arrays while the old one is read,
-// then the old one is freed; the per-pair results (dead between steps) are freed first, and
-// the search's scratch after, so that neither sits in the peak nor stays between rebuilds.
+// Memory over reuse: the new list is built in exact-size arrays in three passes over the
+// merge, each old array freed as soon as no pass needs it; what is dead between steps (the
+// per-pair results, the incidence) or recomputable (parameters) is freed first, so the peak
+// stays below the steady state (bench/throughput.cpp --skin shows it).
 void Simulation::Impl::rebuild_contacts() {
   const std::size_t n = d.size();
-  pair_inc = Incidence{};  // rebuilt at the end
-  std::vector<int32_t> near_i, near_j;
-  grid.pairs_within(d, 1.0, skin, near_i, near_j);
+  pair_inc = Incidence{};
+  std::vector<PairForce>().swap(c.force);
+  std::vector<uint16_t>().swap(c.params);
+  std::vector<int32_t> near_first, near_j;
+  grid.pairs_within(d, 1.0, skin, near_first, near_j);
   grid.release();
   // Two discs of one support group move as one and never need a contact.
-  std::size_t w = 0;
-  for (std::size_t p = 0; p < near_i.size(); ++p) {
-    if (d.support[near_i[p]] != 0 && d.support[near_i[p]] == d.support[near_j[p]]) continue;
-    near_i[w] = near_i[p]; near_j[w] = near_j[p]; ++w;
+  {
+    std::size_t w = 0;
+    int32_t from = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int32_t to = near_first[i + 1];
+      for (int32_t p = from; p < to; ++p)
+        if (d.support[i] == 0 || d.support[i] != d.support[near_j[p]]) near_j[w++] = near_j[p];
+      from = to;
+      near_first[i + 1] = static_cast<int32_t>(w);
+    }
+    near_j.resize(w);
   }
-  near_i.resize(w); near_j.resize(w);
-  std::vector<PairForce>().swap(c.force);
   // Per disc i, its pairs within reach merged with its old pairs (both sorted by j): an old
   // pair with a bond stays; one without stays only if still within reach; a new one starts
-  // with no tangential history. The old list holds every bond, so no bond loses its pair.
-  auto merge = [&](auto&& emit) {  // emit(i, j, bond or −1, shear)
-    std::size_t p = 0;
+  // with no history. The old list holds every bond, so no bond loses its pair.
+  auto merge = [&](auto&& emit) {  // emit(i, j, old pair or −1)
     for (std::size_t i = 0; i < n; ++i) {
       const auto ii = static_cast<int32_t>(i);
       int32_t o = c.first[i];
       const int32_t o_end = c.first[i + 1];
-      while (p < w && near_i[p] == ii) {
+      for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
         const int32_t j = near_j[p];
         for (; o < o_end && c.j[o] < j; ++o)
-          if (c.bond[o] >= 0) emit(ii, c.j[o], c.bond[o], c.shear_force[o]);
-        if (o < o_end && c.j[o] == j) {
-          emit(ii, j, c.bond[o], c.shear_force[o]);
-          ++o;
-        } else {
-          emit(ii, j, -1, 0.0);
-        }
-        ++p;
+          if (c.bond[o] >= 0) emit(ii, c.j[o], o);
+        if (o < o_end && c.j[o] == j) emit(ii, j, o++);
+        else emit(ii, j, -1);
       }
       for (; o < o_end; ++o)
-        if (c.bond[o] >= 0) emit(ii, c.j[o], c.bond[o], c.shear_force[o]);
+        if (c.bond[o] >= 0) emit(ii, c.j[o], o);
     }
   };
-  std::size_t np = 0;
-  merge([&](int32_t, int32_t, int32_t, double) { ++np; });
-  if (np > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
-    throw std::runtime_error("more than 2^31 Verlet pairs: the model is too large for this build");
   Contacts next;
   next.first.assign(n + 1, 0);
-  next.j.resize(np); next.bond.resize(np); next.shear_force.resize(np); next.params.resize(np);
+  merge([&](int32_t i, int32_t, int32_t) { ++next.first[static_cast<std::size_t>(i) + 1]; });
+  std::size_t np = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    np += static_cast<std::size_t>(next.first[i + 1]);
+    if (np > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
+      throw std::runtime_error("more than 2^31 Verlet pairs: the model is too large for this build");
+    next.first[i + 1] = static_cast<int32_t>(np);
+  }
   std::size_t k = 0;
-  merge([&](int32_t i, int32_t j, int32_t bond, double shear) {
-    ++next.first[static_cast<std::size_t>(i) + 1];
-    next.j[k] = j; next.bond[k] = bond; next.shear_force[k] = shear;
-    next.params[k] = table.index(d.division[i], d.division[j]);
+  next.shear_force.resize(np);
+  merge([&](int32_t, int32_t, int32_t o) { next.shear_force[k++] = o >= 0 ? c.shear_force[o] : 0.0; });
+  std::vector<double>().swap(c.shear_force);
+  k = 0;
+  next.j.resize(np); next.bond.resize(np);
+  merge([&](int32_t, int32_t j, int32_t o) {
+    next.j[k] = j; next.bond[k] = o >= 0 ? c.bond[o] : -1;
     ++k;
   });
-  for (std::size_t a = 0; a < n; ++a) next.first[a + 1] += next.first[a];
-  std::vector<int32_t>().swap(near_i);
+  std::vector<int32_t>().swap(near_first);
   std::vector<int32_t>().swap(near_j);
   c = std::move(next);
+  c.params.resize(np);
+  c.for_each([&](int32_t q, int32_t i, int32_t j) { c.params[q] = table.index(d.division[i], d.division[j]); });
   c.force.resize(np);
   build_incidence(n, c.j, pair_inc);
   for (std::size_t a = 0; a < n; ++a) {
