@@ -34,7 +34,6 @@ namespace {
 constexpr int64_t kFormat = 3;  // 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
-static_assert(sizeof(PairForce) == 3 * sizeof(double) && std::is_trivially_copyable_v<PairForce>);
 
 using Hasher = Fnv1a;
 

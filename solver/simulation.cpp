@@ -332,7 +332,7 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
         const bool overlap = overlapping(ki, kj);
         if (bond < 0 && !overlap) {
           c.shear_force[q] = 0.0;
-          F[q] = {0.0, 0.0, 0.0};
+          F[q] = {0.0f, 0.0f, 0.0f};
           continue;
         }
         const PairParams& p = P[c.params[q]];
@@ -387,7 +387,7 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
         } else {
           c.shear_force[q] = 0.0;
         }
-        F[q] = {fn * nx - fs * nz, fn * nz + fs * nx, fs};
+        F[q] = {static_cast<float>(fn * nx - fs * nz), static_cast<float>(fn * nz + fs * nx), static_cast<float>(fs)};
       }
     }
 

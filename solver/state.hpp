@@ -15,9 +15,12 @@ struct Kinematics {
 };
 
 // The result of one pair (its pore-spring and element spring together) for the gather: force
-// on i (j gets −f) and the tangential force whose moment is r·f_s on both discs (24 bytes).
+// on i (j gets −f) and the tangential force whose moment is r·f_s on both discs. Computed in
+// double, kept in float (12 bytes, not 24): rounding by at most 6·10⁻⁸ of the pair's force,
+// the same value for both discs, so action and reaction stay equal and opposite; the sums
+// per disc are in double.
 struct PairForce {
-  double fx, fz, fs;
+  float fx, fz, fs;
 };
 
 // One index per disc, SI units; 107 bytes per disc. Initial positions are not kept (the run
