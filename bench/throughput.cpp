@@ -88,7 +88,7 @@ void print_memory(const solver::Simulation& sim) {
                        bytes(d.inv_inertia) + bytes(d.x_ref) +
                        bytes(d.z_ref) + bytes(d.division) + bytes(d.support);
   const double bonds = bytes(b.rest_length) + bytes(b.shear_force) + bytes(b.state);
-  const double pairs = bytes(c.first) + bytes(c.j) + bytes(c.bond) + bytes(c.shear_force) + bytes(c.params) +
+  const double pairs = bytes(c.first) + bytes(c.bond_first) + bytes(c.j) + bytes(c.shear_force) + bytes(c.params) +
                        bytes(c.force);
   const double model = bytes(a.x) + bytes(a.z) + bytes(a.radius) + bytes(a.division) + bytes(a.support);
   const struct mallinfo2 mi = mallinfo2();

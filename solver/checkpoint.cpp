@@ -78,7 +78,7 @@ struct Arrays {
   std::vector<float> x_ref, z_ref;
   std::vector<double> bond_shear;
   std::vector<uint8_t> bond_state;
-  std::vector<int32_t> contact_first, contact_j, contact_bond;
+  std::vector<int32_t> contact_first, contact_j;
   std::vector<double> contact_shear;
   std::vector<uint16_t> contact_params;
   std::vector<double> crack_time, crack_x, crack_z;
@@ -92,7 +92,7 @@ struct Arrays {
     f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state);
     f("contact_first", contact_first); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
-    f("contact_params", contact_params); f("contact_bond", contact_bond);
+    f("contact_params", contact_params);
     f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond); f("crack_i", crack_i); f("crack_j", crack_j);
     f("crack_cause", crack_cause); f("division_cracks", division_cracks); f("rows", rows);
   }
@@ -145,7 +145,7 @@ Loaded load(const h5::File& f) {
   ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
   ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m &&
        L.a.contact_first.size() == n + 1 && L.a.contact_j.size() == c &&
-       L.a.contact_shear.size() == c && L.a.contact_params.size() == c && L.a.contact_bond.size() == c &&
+       L.a.contact_shear.size() == c && L.a.contact_params.size() == c &&
        L.a.crack_time.size() == k && L.a.crack_i.size() == k && L.a.crack_j.size() == k && L.a.crack_x.size() == k &&
        L.a.crack_z.size() == k && L.a.crack_bond.size() == k && L.a.crack_cause.size() == k &&
        L.a.division_cracks.size() == 2 * static_cast<std::size_t>(L.s.divisions) &&
@@ -161,14 +161,10 @@ Loaded load(const h5::File& f) {
   for (std::size_t q = 0; ok && q < k; ++q)
     ok = L.a.crack_bond[q] >= 0 && static_cast<std::size_t>(L.a.crack_bond[q]) < m && L.a.crack_i[q] >= 0 &&
          L.a.crack_i[q] < L.a.crack_j[q] && static_cast<std::size_t>(L.a.crack_j[q]) < n;
-  // Every bond in the list once, in bond order (both are numbered in (i, j) order).
-  int64_t next_bond = 0;
-  for (std::size_t q = 0; ok && q < c; ++q) {
-    const int32_t bond = L.a.contact_bond[q];
-    if (bond >= 0) ok = bond == next_bond++;
-    else ok = bond == -1;
-  }
-  ok = ok && next_bond == L.s.bonds;
+  // Every bond in the list (the bonded pairs are the bonds, in order).
+  int64_t bonded = 0;
+  for (std::size_t q = 0; ok && q < c; ++q) bonded += (L.a.contact_params[q] & Contacts::kBonded) != 0;
+  ok = ok && bonded == L.s.bonds;
   if (!ok) throw std::runtime_error("damaged checkpoint: inconsistent sizes");
   return L;
 }
@@ -239,7 +235,7 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state;
   a.contact_first = im.c.first; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
-  a.contact_params = im.c.params; a.contact_bond = im.c.bond;
+  a.contact_params = im.c.params;
   for (const CrackEvent& e : im.cracks) {
     a.crack_time.push_back(e.time); a.crack_x.push_back(e.x); a.crack_z.push_back(e.z);
     a.crack_bond.push_back(e.bond); a.crack_cause.push_back(e.cause);
@@ -272,7 +268,17 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
                      " built from the scenario differs from the one checkpointed; a resume needs the same inputs "
                      "(scenario, material and record files) as the interrupted run");
   for (uint16_t p : L.a.contact_params)
-    if (p >= im.table.rows.size()) throw std::runtime_error("damaged checkpoint: contact parameters out of range");
+    if ((p & ~Contacts::kBonded) >= im.table.rows.size())
+      throw std::runtime_error("damaged checkpoint: contact parameters out of range");
+  // Each disc's bonded pairs are its bonds (their count per disc is fixed at t = 0).
+  const std::vector<int32_t>& bond_first = im.c.bond_first;
+  for (std::size_t i = 0; i + 1 < bond_first.size(); ++i) {
+    int32_t bonded = 0;
+    for (int32_t q = L.a.contact_first[i]; q < L.a.contact_first[i + 1]; ++q)
+      bonded += (L.a.contact_params[static_cast<std::size_t>(q)] & Contacts::kBonded) != 0;
+    if (bonded != bond_first[i + 1] - bond_first[i])
+      throw std::runtime_error("damaged checkpoint: a bond is missing from the Verlet list");
+  }
   for (uint8_t st : L.a.bond_state)
     if (st > 2) throw std::runtime_error("damaged checkpoint: bond state out of range");
 
@@ -285,7 +291,6 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   im.c.first = std::move(a.contact_first); im.c.j = std::move(a.contact_j);
   im.c.shear_force = std::move(a.contact_shear); im.c.params = std::move(a.contact_params);
   std::vector<PairForce>(im.c.size()).swap(im.c.force);  // results are recomputed before they are read
-  im.c.bond = std::move(a.contact_bond);
   build_incidence(d.size(), im.c.j, im.pair_inc);
   im.cracks.clear();
   for (std::size_t k = 0; k < a.crack_time.size(); ++k)

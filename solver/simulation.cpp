@@ -175,7 +175,8 @@ void Simulation::Impl::create_bonds() {
     for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) count += bonds_here(i, near_j[p]);
   c = Contacts{};
   c.first.assign(n + 1, 0);
-  c.j.reserve(count); c.bond.reserve(count); c.shear_force.assign(count, 0.0);
+  c.bond_first.assign(n + 1, 0);
+  c.j.reserve(count); c.params.reserve(count); c.shear_force.assign(count, 0.0);
   b.rest_length.reserve(count);
   for (std::size_t i = 0; i < n; ++i) {
     for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
@@ -183,10 +184,11 @@ void Simulation::Impl::create_bonds() {
       if (!bonds_here(i, j)) continue;
       const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
       c.j.push_back(j);
-      c.bond.push_back(static_cast<int32_t>(b.rest_length.size()));
+      c.params.push_back(static_cast<uint16_t>(table.index(d.division[i], d.division[j]) | Contacts::kBonded));
       b.rest_length.push_back(std::sqrt(dx * dx + dz * dz));
     }
     c.first[i + 1] = static_cast<int32_t>(c.j.size());
+    c.bond_first[i + 1] = static_cast<int32_t>(b.rest_length.size());
   }
   b.shear_force.assign(count, 0.0);
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
@@ -203,7 +205,6 @@ void Simulation::Impl::rebuild_contacts() {
   const std::size_t n = d.size();
   pair_inc = Incidence{};
   std::vector<PairForce>().swap(c.force);
-  std::vector<uint16_t>().swap(c.params);
   std::vector<int32_t> near_first, near_j;
   grid.pairs_within(d, 1.0, skin, near_first, near_j);
   grid.release();
@@ -231,15 +232,16 @@ void Simulation::Impl::rebuild_contacts() {
       for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
         const int32_t j = near_j[p];
         for (; o < o_end && c.j[o] < j; ++o)
-          if (c.bond[o] >= 0) emit(ii, c.j[o], o);
+          if (c.bonded(o)) emit(ii, c.j[o], o);
         if (o < o_end && c.j[o] == j) emit(ii, j, o++);
         else emit(ii, j, -1);
       }
       for (; o < o_end; ++o)
-        if (c.bond[o] >= 0) emit(ii, c.j[o], o);
+        if (c.bonded(o)) emit(ii, c.j[o], o);
     }
   };
   Contacts next;
+  next.bond_first = std::move(c.bond_first);
   next.first.assign(n + 1, 0);
   merge([&](int32_t i, int32_t, int32_t) { ++next.first[static_cast<std::size_t>(i) + 1]; });
   std::size_t np = 0;
@@ -254,16 +256,16 @@ void Simulation::Impl::rebuild_contacts() {
   merge([&](int32_t, int32_t, int32_t o) { next.shear_force[k++] = o >= 0 ? c.shear_force[o] : 0.0; });
   std::vector<double>().swap(c.shear_force);
   k = 0;
-  next.j.resize(np); next.bond.resize(np);
-  merge([&](int32_t, int32_t j, int32_t o) {
-    next.j[k] = j; next.bond[k] = o >= 0 ? c.bond[o] : -1;
+  next.j.resize(np); next.params.resize(np);
+  merge([&](int32_t i, int32_t j, int32_t o) {
+    const bool bonded = o >= 0 && c.bonded(static_cast<std::size_t>(o));
+    next.j[k] = j;
+    next.params[k] = static_cast<uint16_t>(table.index(d.division[i], d.division[j]) | (bonded ? Contacts::kBonded : 0));
     ++k;
   });
   std::vector<int32_t>().swap(near_first);
   std::vector<int32_t>().swap(near_j);
   c = std::move(next);
-  c.params.resize(np);
-  c.for_each([&](int32_t q, int32_t i, int32_t j) { c.params[q] = table.index(d.division[i], d.division[j]); });
   c.force.resize(np);
   build_incidence(n, c.j, pair_inc);
   for (std::size_t a = 0; a < n; ++a) {
@@ -322,10 +324,12 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
     // element spring while the discs overlap (Coulomb slip), with their dashpots.
     for (int64_t ii = begin; ii < end; ++ii) {
       const Kinematics& ki = K[ii];
+      int32_t next_bond = c.bond_first[ii];
       for (int32_t q = c.first[ii]; q < c.first[ii + 1]; ++q) {
         const int32_t jj = c.j[q];
         const Kinematics& kj = K[jj];
-        const int32_t bond = c.bond[q];
+        const uint16_t code = c.params[q];
+        const int32_t bond = (code & Contacts::kBonded) ? next_bond++ : -1;
         const double dx = kj.x - ki.x, dz = kj.z - ki.z;
         const double dist2 = dx * dx + dz * dz;
         const double reach = ki.radius + kj.radius;
@@ -335,7 +339,7 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
           F[q] = {0.0f, 0.0f, 0.0f};
           continue;
         }
-        const PairParams& p = P[c.params[q]];
+        const PairParams& p = P[code & ~Contacts::kBonded];
         const double dist = std::sqrt(dist2);
         const double inv = 1.0 / dist;
         const double nx = dx * inv, nz = dz * inv;
@@ -574,18 +578,15 @@ double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, u
 void Simulation::bond_normal_forces(std::vector<double>& out) const {
   const Impl& s = *impl_;
   out.resize(s.b.size());
-  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
-    const int32_t bond = s.c.bond[q];
-    if (bond >= 0) out[static_cast<std::size_t>(bond)] = s.bond_normal_force(bond, i, j, s.c.params[q]);
+  s.c.for_each_bond([&](int32_t q, int32_t i, int32_t j, int32_t bond) {
+    out[static_cast<std::size_t>(bond)] = s.bond_normal_force(bond, i, j, s.c.row(static_cast<std::size_t>(q)));
   });
 }
 
 std::vector<std::array<int32_t, 2>> Simulation::bond_ends() const {
   const Impl& s = *impl_;
   std::vector<std::array<int32_t, 2>> ends(s.b.size());
-  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
-    if (s.c.bond[q] >= 0) ends[static_cast<std::size_t>(s.c.bond[q])] = {i, j};
-  });
+  s.c.for_each_bond([&](int32_t, int32_t i, int32_t j, int32_t bond) { ends[static_cast<std::size_t>(bond)] = {i, j}; });
   return ends;
 }
 
@@ -595,7 +596,7 @@ double Simulation::contact_normal_force(std::size_t q, int32_t i_disc) const {
   if (!overlapping(s.d.kin[i], s.d.kin[j])) return 0.0;
   const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
   const double overlap = s.d.kin[i].radius + s.d.kin[j].radius - std::sqrt(dx * dx + dz * dz);
-  return overlap > 0.0 ? s.table.rows[s.c.params[q]].kn_contact * overlap : 0.0;
+  return overlap > 0.0 ? s.table.rows[s.c.row(q)].kn_contact * overlap : 0.0;
 }
 
 double Simulation::mean_interactions() const {
@@ -634,17 +635,16 @@ Observables Simulation::observe() const {
   if (s.platen_top != 0) o.platen_displacement = drop(s.platen_top_disc) - drop(s.platen_bottom_disc);
   // Strain energy: ½k·δ² in the normal springs, F_t²/(2k_s) in the tangential ones.
   double se = 0.0;
-  s.c.for_each([&](int32_t q, int32_t i, int32_t j) {  // the bonds, in bond order
-    const int32_t bond = s.c.bond[q];
-    if (bond < 0) return;
-    const PairParams& p = s.table.rows[s.c.params[q]];
-    const double fn = s.bond_normal_force(bond, i, j, s.c.params[q]), fs = s.b.shear_force[static_cast<std::size_t>(bond)];
+  s.c.for_each_bond([&](int32_t q, int32_t i, int32_t j, int32_t bond) {
+    const uint16_t row = s.c.row(static_cast<std::size_t>(q));
+    const PairParams& p = s.table.rows[row];
+    const double fn = s.bond_normal_force(bond, i, j, row), fs = s.b.shear_force[static_cast<std::size_t>(bond)];
     if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
     if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
   });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
     if (!overlapping(d.kin[i], d.kin[j])) return;
-    const PairParams& p = s.table.rows[s.c.params[q]];
+    const PairParams& p = s.table.rows[s.c.row(static_cast<std::size_t>(q))];
     const double fn = contact_normal_force(q, i), fs = s.c.shear_force[q];
     if (p.kn_contact > 0.0) se += 0.5 * fn * fn / p.kn_contact;
     if (p.ks_contact > 0.0) se += 0.5 * fs * fs / p.ks_contact;
@@ -661,10 +661,8 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   std::vector<double> k_sum(n, 0.0);
   double dmin = std::numeric_limits<double>::max();
   double vmax = 0.0;
-  c.for_each([&](int32_t pair, int32_t i, int32_t j) {  // the bonds, in bond order
-    const int32_t q = c.bond[pair];
-    if (q < 0) return;
-    const PairParams& p = t.rows[c.params[pair]];
+  c.for_each_bond([&](int32_t pair, int32_t i, int32_t j, int32_t q) {
+    const PairParams& p = t.rows[c.row(static_cast<std::size_t>(pair))];
     const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact;
     k_sum[static_cast<std::size_t>(i)] += k;
     k_sum[static_cast<std::size_t>(j)] += k;
@@ -687,7 +685,7 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
     const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
     const double dist = std::sqrt(dx * dx + dz * dz);
     const double reach = d.kin[i].radius + d.kin[j].radius;
-    const PairParams& p = t.rows[c.params[q]];
+    const PairParams& p = t.rows[c.row(static_cast<std::size_t>(q))];
     const bool bonded = p.bonded && dist < p.alpha * reach;
     const bool overlap = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
     if (!overlap && (bonded || dist > 1.02 * reach)) return;

@@ -55,20 +55,34 @@ struct Bonds {
 // r_i + r_j + skin, sorted by (i, j) and stored by i (CSR: disc i's pairs (i, j > i) are
 // first[i] … first[i+1] − 1). One pass evaluates a pair's pore-spring (if any) and its element
 // spring (while the discs overlap) from one read of the two discs, and writes one result.
+// Bonds are numbered in (i, j) order and never leave the list, so the bonded pairs of disc i
+// are bonds bond_first[i], bond_first[i] + 1, … in list order: a flag per pair names them.
 struct Contacts {
+  static constexpr uint16_t kBonded = 0x8000;  // in params: the pair carries the next bond
   std::vector<int32_t> first;             // [N + 1]
+  std::vector<int32_t> bond_first;        // [N + 1], fixed at t = 0
   std::vector<int32_t> j;
-  std::vector<int32_t> bond;              // index into Bonds, or −1 for a pair without pore-spring
   std::vector<double> shear_force;        // element-spring tangential history, kept across rebuilds by (i, j)
-  std::vector<uint16_t> params;
+  std::vector<uint16_t> params;           // pair-table row | kBonded
   std::vector<PairForce> force;           // this step's results; dead between steps
 
   std::size_t size() const { return j.size(); }
+  bool bonded(std::size_t q) const { return (params[q] & kBonded) != 0; }
+  uint16_t row(std::size_t q) const { return static_cast<uint16_t>(params[q] & ~kBonded); }
   // f(pair q, i, j) for every pair, in (i, j) order.
   template <typename F>
   void for_each(F&& f) const {
     for (std::size_t i = 0; i + 1 < first.size(); ++i)
       for (int32_t q = first[i]; q < first[i + 1]; ++q) f(q, static_cast<int32_t>(i), j[static_cast<std::size_t>(q)]);
+  }
+  // f(pair q, i, j, bond) for every bond, in bond order.
+  template <typename F>
+  void for_each_bond(F&& f) const {
+    for (std::size_t i = 0; i + 1 < first.size(); ++i) {
+      int32_t bond = bond_first[i];
+      for (int32_t q = first[i]; q < first[i + 1]; ++q)
+        if (bonded(static_cast<std::size_t>(q))) f(q, static_cast<int32_t>(i), j[static_cast<std::size_t>(q)], bond++);
+    }
   }
 };
 
