@@ -8,8 +8,8 @@
 
 namespace mdem::solver {
 
-void CellGrid::pairs_within(const Discs& d, double scale, double extra,
-                            std::vector<int32_t>& first, std::vector<int32_t>& out_j) {
+void CellGrid::pairs_within(const Discs& d, double scale, double extra, std::vector<int32_t>& first,
+                            std::vector<int32_t>& out_j, int threads) {
   const std::size_t n = d.size();
   first.assign(n + 1, 0);
   out_j.clear();
@@ -48,9 +48,9 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
   }
 
   // Two passes over the same search, one to count and one to fill, so that the output is sized
-  // exactly: growth by doubling would leave up to half of it unused for the whole run.
-  std::vector<int32_t>& found = scratch_;
-  auto neighbours_of = [&](std::size_t a) {
+  // exactly: growth by doubling would leave up to half of it unused for the whole run. Each
+  // disc's neighbours depend on positions only, so the threads share the discs freely.
+  auto neighbours_of = [&](std::size_t a, std::vector<int32_t>& found) {
     const int c = cell_of_[a];
     const int cx = c % nx, cz = c / nx;
     found.clear();
@@ -71,19 +71,33 @@ void CellGrid::pairs_within(const Discs& d, double scale, double extra,
       }
     }
   };
+  const auto count = static_cast<int64_t>(n);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<int32_t> found;
+#pragma omp for schedule(static)
+    for (int64_t a = 0; a < count; ++a) {
+      neighbours_of(static_cast<std::size_t>(a), found);
+      first[static_cast<std::size_t>(a) + 1] = static_cast<int32_t>(found.size());
+    }
+  }
   std::size_t total = 0;
   for (std::size_t a = 0; a < n; ++a) {
-    neighbours_of(a);
-    total += found.size();
+    total += static_cast<std::size_t>(first[a + 1]);
     if (total > static_cast<std::size_t>(std::numeric_limits<int32_t>::max()))
       throw std::runtime_error("more than 2^31 neighbour pairs: the model is too large for this build");
     first[a + 1] = static_cast<int32_t>(total);
   }
-  out_j.reserve(total);
-  for (std::size_t a = 0; a < n; ++a) {
-    neighbours_of(a);
-    std::sort(found.begin(), found.end());
-    out_j.insert(out_j.end(), found.begin(), found.end());
+  out_j.resize(total);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<int32_t> found;
+#pragma omp for schedule(static)
+    for (int64_t a = 0; a < count; ++a) {
+      neighbours_of(static_cast<std::size_t>(a), found);
+      std::sort(found.begin(), found.end());
+      std::copy(found.begin(), found.end(), out_j.begin() + first[static_cast<std::size_t>(a)]);
+    }
   }
 }
 

@@ -11,9 +11,10 @@ namespace mdem::solver {
 class CellGrid {
  public:
   // Pairs (i < j) with |x_i − x_j| < (r_i + r_j)·scale + extra, by i (CSR: disc i's are
-  // out_j[first[i]] … out_j[first[i+1] − 1], sorted by j). Exact-size output.
-  void pairs_within(const Discs& d, double scale, double extra,
-                    std::vector<int32_t>& first, std::vector<int32_t>& out_j);
+  // out_j[first[i]] … out_j[first[i+1] − 1], sorted by j). Exact-size output, the same for
+  // any number of threads.
+  void pairs_within(const Discs& d, double scale, double extra, std::vector<int32_t>& first,
+                    std::vector<int32_t>& out_j, int threads = 1);
   // Frees the buffers (~14 bytes per disc) until the next build.
   void release();
 

@@ -159,7 +159,7 @@ void Simulation::Impl::create_bonds() {
   double alpha_max = 1.0;
   for (const PairParams& p : table.rows) alpha_max = std::max(alpha_max, p.alpha);
   std::vector<int32_t> near_first, near_j;
-  grid.pairs_within(d, alpha_max, 0.0, near_first, near_j);
+  grid.pairs_within(d, alpha_max, 0.0, near_first, near_j, threads);
   grid.release();
   const std::size_t n = d.size();
   auto bonds_here = [&](std::size_t i, int32_t j) {
@@ -206,7 +206,7 @@ void Simulation::Impl::rebuild_contacts() {
   pair_inc = Incidence{};
   std::vector<PairForce>().swap(c.force);
   std::vector<int32_t> near_first, near_j;
-  grid.pairs_within(d, 1.0, skin, near_first, near_j);
+  grid.pairs_within(d, 1.0, skin, near_first, near_j, threads);
   grid.release();
   // Two discs of one support group move as one and never need a contact.
   {
@@ -223,27 +223,31 @@ void Simulation::Impl::rebuild_contacts() {
   }
   // Per disc i, its pairs within reach merged with its old pairs (both sorted by j): an old
   // pair with a bond stays; one without stays only if still within reach; a new one starts
-  // with no history. The old list holds every bond, so no bond loses its pair.
-  auto merge = [&](auto&& emit) {  // emit(i, j, old pair or −1)
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto ii = static_cast<int32_t>(i);
-      int32_t o = c.first[i];
-      const int32_t o_end = c.first[i + 1];
-      for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
-        const int32_t j = near_j[p];
-        for (; o < o_end && c.j[o] < j; ++o)
-          if (c.bonded(o)) emit(ii, c.j[o], o);
-        if (o < o_end && c.j[o] == j) emit(ii, j, o++);
-        else emit(ii, j, -1);
-      }
-      for (; o < o_end; ++o)
-        if (c.bonded(o)) emit(ii, c.j[o], o);
+  // with no history. The old list holds every bond, so no bond loses its pair. Each disc's
+  // merge reads and writes only its own pairs, so the threads share the discs freely.
+  auto merge = [&](std::size_t i, auto&& emit) {  // emit(j, old pair or −1)
+    int32_t o = c.first[i];
+    const int32_t o_end = c.first[i + 1];
+    for (int32_t p = near_first[i]; p < near_first[i + 1]; ++p) {
+      const int32_t j = near_j[p];
+      for (; o < o_end && c.j[o] < j; ++o)
+        if (c.bonded(o)) emit(c.j[o], o);
+      if (o < o_end && c.j[o] == j) emit(j, o++);
+      else emit(j, -1);
     }
+    for (; o < o_end; ++o)
+      if (c.bonded(o)) emit(c.j[o], o);
   };
+  const auto discs = static_cast<int64_t>(n);
   Contacts next;
   next.bond_first = std::move(c.bond_first);
   next.first.assign(n + 1, 0);
-  merge([&](int32_t i, int32_t, int32_t) { ++next.first[static_cast<std::size_t>(i) + 1]; });
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int64_t i = 0; i < discs; ++i) {
+    int32_t count = 0;
+    merge(static_cast<std::size_t>(i), [&](int32_t, int32_t) { ++count; });
+    next.first[static_cast<std::size_t>(i) + 1] = count;
+  }
   std::size_t np = 0;
   for (std::size_t i = 0; i < n; ++i) {
     np += static_cast<std::size_t>(next.first[i + 1]);
@@ -251,24 +255,32 @@ void Simulation::Impl::rebuild_contacts() {
       throw std::runtime_error("more than 2^31 Verlet pairs: the model is too large for this build");
     next.first[i + 1] = static_cast<int32_t>(np);
   }
-  std::size_t k = 0;
   next.shear_force.resize(np);
-  merge([&](int32_t, int32_t, int32_t o) { next.shear_force[k++] = o >= 0 ? c.shear_force[o] : 0.0; });
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int64_t i = 0; i < discs; ++i) {
+    int32_t k = next.first[static_cast<std::size_t>(i)];
+    merge(static_cast<std::size_t>(i), [&](int32_t, int32_t o) { next.shear_force[k++] = o >= 0 ? c.shear_force[o] : 0.0; });
+  }
   std::vector<double>().swap(c.shear_force);
-  k = 0;
   next.j.resize(np); next.params.resize(np);
-  merge([&](int32_t i, int32_t j, int32_t o) {
-    const bool bonded = o >= 0 && c.bonded(static_cast<std::size_t>(o));
-    next.j[k] = j;
-    next.params[k] = static_cast<uint16_t>(table.index(d.division[i], d.division[j]) | (bonded ? Contacts::kBonded : 0));
-    ++k;
-  });
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int64_t i = 0; i < discs; ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    int32_t k = next.first[ii];
+    merge(ii, [&](int32_t j, int32_t o) {
+      const bool bonded = o >= 0 && c.bonded(static_cast<std::size_t>(o));
+      next.j[k] = j;
+      next.params[k] = static_cast<uint16_t>(table.index(d.division[ii], d.division[j]) | (bonded ? Contacts::kBonded : 0));
+      ++k;
+    });
+  }
   std::vector<int32_t>().swap(near_first);
   std::vector<int32_t>().swap(near_j);
   c = std::move(next);
   c.force.resize(np);
   build_incidence(n, c.j, pair_inc);
-  for (std::size_t a = 0; a < n; ++a) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int64_t a = 0; a < discs; ++a) {
     d.x_ref[a] = static_cast<float>(d.kin[a].x);
     d.z_ref[a] = static_cast<float>(d.kin[a].z);
   }
