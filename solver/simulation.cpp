@@ -3,9 +3,10 @@
 //   moved more than half the skin → forces per Verlet pair (its pore-spring and its element
 //   spring in one pass) → gather per disc in a fixed order + gravity + body load → half kick
 //   → watchdog → crack log.
-// Per-pair results are gathered per disc over a sorted incidence list, so the sums are
-// bit-identical for any thread count. The step allocates nothing (buffers are sized at
-// set-up; the Verlet list grows its capacity only if the packing gets denser).
+// Per-pair results are gathered per disc in a fixed order, so the sums are bit-identical for
+// any thread count. A step allocates only when it rebuilds the Verlet list (the new list
+// exactly sized, the old one freed: memory over reuse) or breaks more bonds at once than the
+// break buffer holds.
 #include "solver/simulation.hpp"
 
 #include <omp.h>
