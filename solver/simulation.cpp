@@ -200,8 +200,8 @@ void Simulation::Impl::create_bonds() {
 // tangential history is carried over by (i, j) from the old list.
 // Memory over reuse: the new list is built in exact-size arrays in three passes over the
 // merge, each old array freed as soon as no pass needs it; what is dead between steps (the
-// per-pair results, the incidence) or recomputable (parameters) is freed first, so the peak
-// stays below the steady state (bench/throughput.cpp --skin shows it).
+// per-pair results, the incidence) is freed first, so the peak stays below the steady state
+// (bench/throughput.cpp --skin shows it).
 void Simulation::Impl::rebuild_contacts() {
   const std::size_t n = d.size();
   pair_inc = Incidence{};
@@ -241,7 +241,6 @@ void Simulation::Impl::rebuild_contacts() {
   };
   const auto discs = static_cast<int64_t>(n);
   Contacts next;
-  next.bond_first = std::move(c.bond_first);
   next.first.assign(n + 1, 0);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int64_t i = 0; i < discs; ++i) {
@@ -277,6 +276,7 @@ void Simulation::Impl::rebuild_contacts() {
   }
   std::vector<int32_t>().swap(near_first);
   std::vector<int32_t>().swap(near_j);
+  next.bond_first = std::move(c.bond_first);  // fixed at t = 0
   c = std::move(next);
   c.force.resize(np);
   build_incidence(n, c.j, pair_inc);
@@ -578,14 +578,14 @@ int64_t Simulation::touching_contacts() const {
   s.c.for_each([&](int32_t, int32_t i, int32_t j) { n += overlapping(s.d.kin[i], s.d.kin[j]); });
   return n;
 }
-double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t params) const {
+double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
   const auto q = static_cast<std::size_t>(bond);
   const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
   const double stretch = std::sqrt(dx * dx + dz * dz) - b.rest_length[q];
   const auto state = static_cast<BondState>(b.state[q]);
   if (state != BondState::intact && stretch >= 0.0) return 0.0;  // a crack carries no tension
-  if (state == BondState::intact && stretch > (table.rows[params].beta - 1.0) * b.rest_length[q]) return 0.0;
-  return table.rows[params].kn_pore * stretch;
+  if (state == BondState::intact && stretch > (table.rows[row].beta - 1.0) * b.rest_length[q]) return 0.0;
+  return table.rows[row].kn_pore * stretch;
 }
 
 void Simulation::bond_normal_forces(std::vector<double>& out) const {

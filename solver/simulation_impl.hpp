@@ -65,8 +65,8 @@ struct Simulation::Impl {
   // Forces of the current positions; with second_half_kick, also the step's closing half kick.
   // Returns the largest step_fraction after that kick (0 without it).
   double compute_forces(bool second_half_kick);
-  // Spring force of bond `bond`, the pair (i, j) with parameters `params` (bond_normal_forces).
-  double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t params) const;
+  // Spring force of bond `bond`, the pair (i, j) of pair-table row `row` (bond_normal_forces).
+  double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
   // worst: the largest step_fraction of this step, reduced in the last kick.
   bool watchdog(double worst);
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with

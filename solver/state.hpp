@@ -41,8 +41,8 @@ struct Discs {
 enum class BondState : uint8_t { intact = 0, cracked_tension = 1, cracked_shear = 2 };
 
 // Pore-springs created at t = 0 (eq. 3–5); never added or removed afterwards, numbered in (i, j)
-// order. Their discs, parameters and forces are those of their pair in the Verlet list
-// (Contacts::bond), which holds every bond.
+// order. Their discs, parameters and forces are those of their pair in the Verlet list (the
+// pair flagged Contacts::kBonded), which holds every bond.
 struct Bonds {
   std::vector<double> rest_length;        // L_ij [m]
   std::vector<double> shear_force;        // tangential spring force, local frame [N]
