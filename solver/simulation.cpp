@@ -289,48 +289,62 @@ void Simulation::Impl::rebuild_contacts() {
 }
 
 // Supports move as prescribed: their positions are set, not integrated, so they cannot drift.
-void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
+SupportStep Simulation::Impl::support_step(double t_now, double t_next) const {
   const Loads& L = model.loads;
   const bool ground_moves = L.ground.apply == MotionApply::support;
-  const double ux = ground_moves ? L.ground.x.disp_at(t_next) : 0.0;
-  const double uz = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_next) : 0.0;
+  SupportStep st;
+  st.t_next = t_next;
+  st.ux = ground_moves ? L.ground.x.disp_at(t_next) : 0.0;
+  st.uz = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_next) : 0.0;
   const double h = t_next - t_now;
   const double ux0 = ground_moves ? L.ground.x.disp_at(t_now) : 0.0;
   const double uz0 = ground_moves && !L.ground.z.empty() ? L.ground.z.disp_at(t_now) : 0.0;
-  for (std::size_t s = 0; s < support_discs.size(); ++s) {
-    const int32_t k = support_discs[s];
-    const int g = d.support[k];
-    SupportMotion sm;
-    if (static_cast<std::size_t>(g) <= L.supports.size()) sm = L.supports[static_cast<std::size_t>(g - 1)];
-    else if (g == ground_group) sm.kind = SupportMotion::Kind::ground;
-    double px = support_origin[s][0], pz = support_origin[s][1], vx = 0.0, vz = 0.0;
-    if (sm.kind == SupportMotion::Kind::ground) {
-      px += ux; pz += uz;
-      if (h > 0.0) { vx = (ux - ux0) / h; vz = (uz - uz0) / h; }
-    } else if (sm.kind == SupportMotion::Kind::constant_velocity) {
-      px += sm.vx * t_next; pz += sm.vz * t_next; vx = sm.vx; vz = sm.vz;
-    }
-    d.kin[k] = {px, pz, vx, vz, 0.0, d.kin[k].radius};
-    d.phi[k] = 0.0;
+  if (h > 0.0) { st.vx = (st.ux - ux0) / h; st.vz = (st.uz - uz0) / h; }
+  return st;
+}
+
+void Simulation::Impl::prescribe_support(std::size_t s, const SupportStep& st) {
+  const Loads& L = model.loads;
+  const int32_t k = support_discs[s];
+  const int g = d.support[k];
+  SupportMotion sm;
+  if (static_cast<std::size_t>(g) <= L.supports.size()) sm = L.supports[static_cast<std::size_t>(g - 1)];
+  else if (g == ground_group) sm.kind = SupportMotion::Kind::ground;
+  double px = support_origin[s][0], pz = support_origin[s][1], vx = 0.0, vz = 0.0;
+  if (sm.kind == SupportMotion::Kind::ground) {
+    px += st.ux; pz += st.uz; vx = st.vx; vz = st.vz;
+  } else if (sm.kind == SupportMotion::Kind::constant_velocity) {
+    px += sm.vx * st.t_next; pz += sm.vz * st.t_next; vx = sm.vx; vz = sm.vz;
   }
+  d.kin[k] = {px, pz, vx, vz, 0.0, d.kin[k].radius};
+  d.phi[k] = 0.0;
+}
+
+void Simulation::Impl::prescribe_supports(double t_now, double t_next) {
+  const SupportStep st = support_step(t_now, t_next);
+  for (std::size_t s = 0; s < support_discs.size(); ++s) prescribe_support(s, st);
 }
 
 double Simulation::Impl::compute_forces(bool second_half_kick) {
+  const int64_t broken_before = break_count.load(std::memory_order_relaxed);
+  int64_t touching = 0;
+  double worst = 0.0;  // largest step_fraction after the second half kick
+#pragma omp parallel num_threads(threads) reduction(+ : touching) reduction(max : worst)
+  force_pass(omp_get_thread_num(), omp_get_num_threads(), second_half_kick, broken_before, touching, worst);
+  finish_forces(broken_before, touching);
+  return worst;
+}
+
+// Each thread takes the pairs whose i is in its share of the discs (thread_shares.hpp), then
+// gathers those discs; who computes what cannot change a bit of the result.
+void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, int64_t broken_before,
+                                  int64_t& touching, double& worst) {
   const double h = dt;
-  const int64_t m = static_cast<int64_t>(b.size());
   const Kinematics* K = d.kin.data();
   const double* MS = d.mass.data();
   PairForce* F = c.force.data();
   const PairParams* P = table.rows.data();
-  int64_t touching = 0;
-  double worst = 0.0;  // largest step_fraction after the second half kick
-  const int64_t broken_before = break_count.load(std::memory_order_relaxed);
-
-  // Each thread takes the pairs whose i is in its share of the discs (thread_shares.hpp), then
-  // gathers those discs; who computes what cannot change a bit of the result.
-#pragma omp parallel num_threads(threads) reduction(+ : touching) reduction(max : worst)
   {
-    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const auto [begin, end] = shares.share(thread, team);
     double started = omp_get_wtime();
     // Each Verlet pair: its pore-spring (eq. 3–7, rotation included) if it has one, and its
@@ -450,7 +464,10 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
     }
     shares.add_busy(thread, team, omp_get_wtime() - started);
   }
-  interactions += static_cast<double>(m + touching);  // pore-springs + element springs
+}
+
+void Simulation::Impl::finish_forces(int64_t broken_before, int64_t touching) {
+  interactions += static_cast<double>(static_cast<int64_t>(b.size()) + touching);  // pore-springs + element springs
 
   // Crack log: bonds that changed state this step, sorted so the order is thread-independent.
   const int64_t broken = break_count.load(std::memory_order_relaxed) - broken_before;
@@ -467,7 +484,6 @@ double Simulation::Impl::compute_forces(bool second_half_kick) {
     }
     break_overflow.clear();
   }
-  return worst;
 }
 
 // A disc that moves more than a quarter of its radius in one step, or a non-finite value,
@@ -511,14 +527,25 @@ bool Simulation::step() {
   const double c = s.damping_c;
   const double half_skin = std::max(0.0, 0.5 * s.skin - s.ref_rounding);
   const double half_skin2 = half_skin * half_skin;
-  int moved_far = 0;
+  const SupportStep supports = s.support_step(s.time, s.time + h);
+  s.time = static_cast<double>(s.steps + 1) * h;  // no round-off accumulation over 10⁶ steps
+  ++s.steps;
+  const int64_t broken_before = s.break_count.load(std::memory_order_relaxed);
+  std::atomic<int> moved_far{0};
+  int64_t touching = 0;
+  double worst = 0.0;
 
-  // Half kick and drift of the free discs (velocity Verlet = central difference, eq. 1–2).
-#pragma omp parallel num_threads(s.threads) reduction(max : moved_far)
+  // One parallel region per step (each synchronisation costs µs on a VM, which small models
+  // feel): half kick and drift of the free discs (velocity Verlet = central difference,
+  // eq. 1–2) and the prescribed motion of the supports, each thread on its share; then, unless
+  // a disc moved more than half the skin and the Verlet list must be rebuilt first, the forces
+  // and the closing half kick.
+#pragma omp parallel num_threads(s.threads) reduction(+ : touching) reduction(max : worst)
   {
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const auto [begin, end] = s.shares.share(thread, team);
     const double started = omp_get_wtime();
+    bool far = false;
     for (int64_t k = begin; k < end; ++k) {
       if (d.support[k] != 0) continue;
       Kinematics& q = d.kin[k];
@@ -530,22 +557,26 @@ bool Simulation::step() {
       q.z += h * q.vz;
       d.phi[k] += h * q.omega;
       const double ex = q.x - d.x_ref[k], ez = q.z - d.z_ref[k];
-      if (ex * ex + ez * ez > half_skin2) moved_far = 1;
+      far = far || ex * ex + ez * ez > half_skin2;
     }
+    const auto& sd = s.support_discs;
+    const auto first = std::lower_bound(sd.begin(), sd.end(), begin), last = std::lower_bound(sd.begin(), sd.end(), end);
+    for (auto it = first; it != last; ++it) {
+      s.prescribe_support(static_cast<std::size_t>(it - sd.begin()), supports);
+      const double ex = d.kin[*it].x - d.x_ref[*it], ez = d.kin[*it].z - d.z_ref[*it];
+      far = far || ex * ex + ez * ez > half_skin2;
+    }
+    if (far) moved_far.store(1, std::memory_order_relaxed);
     s.shares.add_busy(thread, team, omp_get_wtime() - started);
+#pragma omp barrier
+    if (moved_far.load(std::memory_order_relaxed) == 0) s.force_pass(thread, team, true, broken_before, touching, worst);
   }
-  s.prescribe_supports(s.time, s.time + h);
-  s.time = static_cast<double>(s.steps + 1) * h;  // no round-off accumulation over 10⁶ steps
-  ++s.steps;
-  if (!moved_far) {  // supports move too, as prescribed
-    for (const int32_t k : s.support_discs) {
-      const double ex = d.kin[k].x - d.x_ref[k], ez = d.kin[k].z - d.z_ref[k];
-      if (ex * ex + ez * ez > half_skin2) { moved_far = 1; break; }
-    }
+  if (moved_far.load(std::memory_order_relaxed) != 0) {
+    s.rebuild_contacts();
+    worst = s.compute_forces(true);  // and the second half kick
+  } else {
+    s.finish_forces(broken_before, touching);
   }
-  if (moved_far) s.rebuild_contacts();
-
-  const double worst = s.compute_forces(true);  // and the second half kick
   s.shares.after_step();
   return s.watchdog(worst);
 }

@@ -14,6 +14,11 @@
 
 namespace mdem::solver {
 
+// The ground motion of one step, the same for every support disc.
+struct SupportStep {
+  double t_next = 0.0, ux = 0.0, uz = 0.0, vx = 0.0, vz = 0.0;
+};
+
 struct Simulation::Impl {
   Model model;  // as given, but for the per-disc geometry, which setup() moves into d
   uint64_t fingerprint = 0;  // of the model as given (model_fingerprint), for checkpoints
@@ -61,10 +66,18 @@ struct Simulation::Impl {
   void setup();
   void create_bonds();
   void rebuild_contacts();
+  // Positions and velocities of the supports at t_next, prescribed (not integrated).
+  SupportStep support_step(double t_now, double t_next) const;
+  void prescribe_support(std::size_t s, const SupportStep& st);  // support_discs[s]
   void prescribe_supports(double t_now, double t_next);
   // Forces of the current positions; with second_half_kick, also the step's closing half kick.
   // Returns the largest step_fraction after that kick (0 without it).
   double compute_forces(bool second_half_kick);
+  // compute_forces in parts: force_pass is one thread's share, called by every thread of a
+  // parallel region (it has a barrier inside); finish_forces then runs once, outside it.
+  void force_pass(int thread, int team, bool second_half_kick, int64_t broken_before, int64_t& touching,
+                  double& worst);
+  void finish_forces(int64_t broken_before, int64_t touching);
   // Spring force of bond `bond`, the pair (i, j) of pair-table row `row` (bond_normal_forces).
   double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
   // worst: the largest step_fraction of this step, reduced in the last kick.
