@@ -31,9 +31,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-// Runs the mdem binary; returns its exit status and fills `err` with stderr.
+// Runs the mdem binary; returns its exit status and fills `err` with stderr. The stderr file
+// is named after the test: ctest runs these tests side by side (a shared name once let one
+// test read the other's, empty, stderr).
 int run_cli(const std::string& args, std::string* err) {
-  const auto log = std::filesystem::temp_directory_path() / "mdem_cli_stderr.txt";
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto log = std::filesystem::temp_directory_path() / ("mdem_cli_stderr_" + test + ".txt");
   const std::string cmd = std::string(MDEM_BINARY) + " " + args + " > /dev/null 2> " + log.string();
   const int status = std::system(cmd.c_str());
   *err = read_file(log.string());
