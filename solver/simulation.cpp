@@ -20,7 +20,9 @@
 
 #include "solver/checkpoint.hpp"
 #include "solver/laws/contact_spring.hpp"
+#include "solver/laws/motion.hpp"
 #include "solver/laws/pore_spring.hpp"
+#include "solver/laws/relative_motion.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/simulation_impl.hpp"
 
@@ -43,7 +45,7 @@ void Simulation::Impl::setup() {
   threads = std::max(1, model.settings.threads);
   shares.reset(static_cast<int64_t>(n), threads);
   gravity = model.loads.gravity;
-  damping_c = 2.0 * model.settings.damping_ratio * 2.0 * std::numbers::pi * model.settings.damping_frequency;
+  damping_c = laws::mass_damping_rate(model.settings.damping_ratio, model.settings.damping_frequency);
 
   // The per-disc geometry moves into d (kin, division, support); the model keeps
   // its names, joints, materials and loads. Its fingerprint is taken first, for checkpoints.
@@ -367,30 +369,15 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
           continue;
         }
         const PairParams& p = P[code & ~Contacts::kBonded];
-        const double dist = std::sqrt(dist2);
-        const double inv = 1.0 / dist;
-        const double nx = dx * inv, nz = dz * inv;
-        const double rvx = kj.vx - ki.vx, rvz = kj.vz - ki.vz;
-        const double vn = rvx * nx + rvz * nz;
-        const double vt = -rvx * nz + rvz * nx - ki.omega * ki.radius - kj.omega * kj.radius;
-        const double mred = p.dashpot_ratio > 0.0 ? MS[ii] * MS[jj] / (MS[ii] + MS[jj]) : 0.0;
+        const laws::PairMotion m = laws::relative_motion(ki, kj, dx, dz, std::sqrt(dist2));
+        const double mred = p.dashpot_ratio > 0.0 ? laws::reduced_mass(MS[ii], MS[jj]) : 0.0;
         double fn = 0.0, fs = 0.0;
         if (bond >= 0) {
           const auto state = static_cast<BondState>(b.state[bond]);
-          const laws::PoreSpringResult r =
-              laws::pore_spring(p, dist, b.rest_length[bond], b.shear_force[bond], p.ks_pore * vt * h, state);
-          double bn = r.normal, bs = r.shear;
-          if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || bn != 0.0)) {
-            bn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_pore) * vn;
-            bs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_pore) * vt;
-            if (r.state != BondState::intact) {  // cracked: friction bounds the whole shear force
-              const double limit = p.pore_friction * (-r.normal);
-              if (std::abs(bs) > limit) bs = std::copysign(limit, bs);
-            }
-          }
-          b.shear_force[bond] = r.shear;
-          if (r.state != state) {
-            b.state[bond] = static_cast<uint8_t>(r.state);
+          const laws::PoreSpringForce r = laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state);
+          b.shear_force[bond] = r.spring.shear;
+          if (r.spring.state != state) {
+            b.state[bond] = static_cast<uint8_t>(r.spring.state);
             const auto slot = static_cast<std::size_t>(break_count.fetch_add(1, std::memory_order_relaxed) - broken_before);
             const BrokenBond broken{bond, static_cast<int32_t>(ii), jj};
             if (slot < break_buffer.size()) {
@@ -400,25 +387,17 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
               break_overflow.push_back(broken);
             }
           }
-          fn = bn; fs = bs;
+          fn = r.normal; fs = r.shear;
         }
         if (overlap) {
           ++touching;
-          const laws::ContactResult r = laws::contact_spring(p, reach - dist, c.shear_force[q], p.ks_contact * vt * h);
-          double cn = -r.compression, cs = r.shear;
-          if (p.dashpot_ratio > 0.0) {
-            cn += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.kn_contact) * vn;
-            cs += 2.0 * p.dashpot_ratio * std::sqrt(mred * p.ks_contact) * vt;
-            // A sliding contact transmits at most μ_c·F_n, dashpot included (no viscous drag while slipping).
-            const double limit = p.contact_friction * r.compression;
-            if (std::abs(cs) > limit) cs = std::copysign(limit, cs);
-          }
-          c.shear_force[q] = r.shear;
-          fn += cn; fs += cs;
+          const laws::ContactForce r = laws::contact_force(p, m, mred, h, reach - m.dist, c.shear_force[q]);
+          c.shear_force[q] = r.spring.shear;
+          fn += r.normal; fs += r.shear;
         } else {
           c.shear_force[q] = 0.0;
         }
-        F[q] = {static_cast<float>(fn * nx - fs * nz), static_cast<float>(fn * nz + fs * nx), static_cast<float>(fs)};
+        F[q] = {static_cast<float>(fn * m.nx - fs * m.nz), static_cast<float>(fn * m.nz + fs * m.nx), static_cast<float>(fs)};
       }
     }
 
@@ -426,8 +405,8 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
 #pragma omp barrier
     started = omp_get_wtime();
     // Gather per disc in incidence order, then gravity (eq. 9) and body load (eq. 8–9).
-    const double shrink = 1.0 / (1.0 + 0.5 * h * damping_c);
-    const double g = gravity_at(time);
+    const double shrink = laws::second_kick_shrink(damping_c, h);
+    const double g = laws::gravity_at(gravity, model.loads.gravity_ramp, time);
     const bool body = model.loads.ground.apply == MotionApply::body;
     const double ax = body ? -ground_acc_x(time) : 0.0;
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
@@ -456,9 +435,9 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
       if (second_half_kick && free) {
         Kinematics& v = d.kin[k];
         const double inv_mass = inverse_mass(v, d.inv_inertia[k]);
-        v.vx = (v.vx + 0.5 * h * fx * inv_mass) * shrink;
-        v.vz = (v.vz + 0.5 * h * fz * inv_mass) * shrink;
-        v.omega = (v.omega + 0.5 * h * moment * d.inv_inertia[k]) * shrink;
+        v.vx = laws::second_half_kick(v.vx, fx, inv_mass, shrink, h);
+        v.vz = laws::second_half_kick(v.vz, fz, inv_mass, shrink, h);
+        v.omega = laws::second_half_kick(v.omega, moment, d.inv_inertia[k], shrink, h);
         worst = std::max(worst, step_fraction(k));
       }
     }
@@ -550,9 +529,9 @@ bool Simulation::step() {
       if (d.support[k] != 0) continue;
       Kinematics& q = d.kin[k];
       const double inv_mass = inverse_mass(q, d.inv_inertia[k]);
-      q.vx += 0.5 * h * (d.fx[k] * inv_mass - c * q.vx);
-      q.vz += 0.5 * h * (d.fz[k] * inv_mass - c * q.vz);
-      q.omega += 0.5 * h * (d.moment[k] * d.inv_inertia[k] - c * q.omega);
+      q.vx = laws::first_half_kick(q.vx, d.fx[k], inv_mass, c, h);
+      q.vz = laws::first_half_kick(q.vz, d.fz[k], inv_mass, c, h);
+      q.omega = laws::first_half_kick(q.omega, d.moment[k], d.inv_inertia[k], c, h);
       q.x += h * q.vx;
       q.z += h * q.vz;
       d.phi[k] += h * q.omega;
@@ -609,14 +588,14 @@ int64_t Simulation::touching_contacts() const {
   s.c.for_each([&](int32_t, int32_t i, int32_t j) { n += overlapping(s.d.kin[i], s.d.kin[j]); });
   return n;
 }
+// The spring force of a bond at the current positions, from the law the force pass applies
+// (laws::pore_spring, with no slip this instant): its state is the one the force pass left.
 double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
   const auto q = static_cast<std::size_t>(bond);
   const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
-  const double stretch = std::sqrt(dx * dx + dz * dz) - b.rest_length[q];
-  const auto state = static_cast<BondState>(b.state[q]);
-  if (state != BondState::intact && stretch >= 0.0) return 0.0;  // a crack carries no tension
-  if (state == BondState::intact && stretch > (table.rows[row].beta - 1.0) * b.rest_length[q]) return 0.0;
-  return table.rows[row].kn_pore * stretch;
+  return laws::pore_spring(table.rows[row], std::sqrt(dx * dx + dz * dz), b.rest_length[q], b.shear_force[q], 0.0,
+                           static_cast<BondState>(b.state[q]))
+      .normal;
 }
 
 void Simulation::bond_normal_forces(std::vector<double>& out) const {
@@ -637,10 +616,9 @@ std::vector<std::array<int32_t, 2>> Simulation::bond_ends() const {
 double Simulation::contact_normal_force(std::size_t q, int32_t i_disc) const {
   const Impl& s = *impl_;
   const auto i = static_cast<std::size_t>(i_disc), j = static_cast<std::size_t>(s.c.j[q]);
-  if (!overlapping(s.d.kin[i], s.d.kin[j])) return 0.0;
   const double dx = s.d.kin[j].x - s.d.kin[i].x, dz = s.d.kin[j].z - s.d.kin[i].z;
   const double overlap = s.d.kin[i].radius + s.d.kin[j].radius - std::sqrt(dx * dx + dz * dz);
-  return overlap > 0.0 ? s.table.rows[s.c.row(q)].kn_contact * overlap : 0.0;
+  return laws::contact_spring(s.table.rows[s.c.row(q)], overlap, s.c.shear_force[q], 0.0).compression;
 }
 
 double Simulation::mean_interactions() const {
@@ -697,83 +675,6 @@ Observables Simulation::observe() const {
   o.cracks_tension = s.cracks_tension;
   o.cracks_shear = s.cracks_shear;
   return o;
-}
-
-TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& c, const PairTable& t,
-                                const Settings& s) {
-  const std::size_t n = d.size();
-  std::vector<double> k_sum(n, 0.0);
-  double dmin = std::numeric_limits<double>::max();
-  double vmax = 0.0;
-  c.for_each_bond([&](int32_t pair, int32_t i, int32_t j, int32_t q) {
-    const PairParams& p = t.rows[c.row(static_cast<std::size_t>(pair))];
-    const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact;
-    k_sum[static_cast<std::size_t>(i)] += k;
-    k_sum[static_cast<std::size_t>(j)] += k;
-    dmin = std::min(dmin, b.rest_length[static_cast<std::size_t>(q)]);
-    // P-wave speed of a triangular lattice of these springs (docs/calibration.md):
-    // E·t = 2√3·kn(kn+ks)/(3kn+ks), ρ_disc·t = m/(π r²), V = sqrt(E t / (ρ t)).
-    const double kn = p.kn_pore + p.kn_contact, ks = p.ks_pore + p.ks_contact;
-    if (kn > 0.0) {
-      const double et = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
-      const double mi = d.mass[i], ri = d.kin[i].radius;
-      const double rho_t = mi / (std::numbers::pi * ri * ri);
-      vmax = std::max(vmax, std::sqrt(et / rho_t));
-    }
-  });
-  // Each bond above already counts its element spring (in parallel under compression). Other
-  // pairs count where they act now (overlap) or will act at once: unbonded neighbours that
-  // (nearly) touch.
-  c.for_each([&](int32_t q, int32_t pi, int32_t pj) {
-    const auto i = static_cast<std::size_t>(pi), j = static_cast<std::size_t>(pj);
-    const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
-    const double dist = std::sqrt(dx * dx + dz * dz);
-    const double reach = d.kin[i].radius + d.kin[j].radius;
-    const PairParams& p = t.rows[c.row(static_cast<std::size_t>(q))];
-    const bool bonded = p.bonded && dist < p.alpha * reach;
-    const bool overlap = dist < reach * (1.0 - 1e-9);  // round-off of a touching lattice is not overlap
-    if (!overlap && (bonded || dist > 1.02 * reach)) return;
-    k_sum[i] += p.kn_contact + p.ks_contact;
-    k_sum[j] += p.kn_contact + p.ks_contact;
-    dmin = std::min(dmin, dist);
-  });
-  double spring_mass = std::numeric_limits<double>::max();
-  for (std::size_t k = 0; k < n; ++k)
-    if (k_sum[k] > 0.0 && d.support[k] == 0) spring_mass = std::min(spring_mass, std::sqrt(d.mass[k] / k_sum[k]));
-  // Dashpots shrink the stable step of the explicit scheme: ω·Δt < 2(√(1+ζ²) − ζ). With
-  // ω ≤ sqrt(2Σk/m) (Gershgorin) and ζ of a mode up to twice a spring's (relative-velocity
-  // dashpots on both sides), Δt ≤ √2·(√(1+4ζ²) − 2ζ)·sqrt(m/Σk); it binds above ζ ≈ 0.55.
-  double zeta = 0.0;
-  for (const PairParams& p : t.rows) zeta = std::max(zeta, p.dashpot_ratio);
-  const double damped = std::sqrt(2.0) * (std::sqrt(1.0 + 4.0 * zeta * zeta) - 2.0 * zeta);
-  TimeStepChoice choice;
-  choice.spring_mass = std::min(s.dt_safety, damped) * spring_mass;
-  choice.eq11 = vmax > 0.0 ? 0.5 * dmin / vmax : std::numeric_limits<double>::max();
-  if (s.dt > 0.0) {
-    choice.dt = s.dt;
-    choice.criterion = "given in the input";
-  } else if (choice.spring_mass <= choice.eq11) {
-    choice.dt = choice.spring_mass;
-    choice.criterion = damped < s.dt_safety
-                           ? "spring-mass limit with dashpots (zeta " + std::to_string(zeta) + ") " +
-                                 std::to_string(damped) + " x min sqrt(m/sum k)"
-                           : "spring-mass limit " + std::to_string(s.dt_safety) + " x min sqrt(m/sum k)";
-  } else {
-    choice.dt = choice.eq11;
-    choice.criterion = "eq. 11: 0.5 x D_min / V_p";
-  }
-  if (!(choice.dt < 1e300)) {  // nothing connected: free fall; pick a step from the geometry
-    double rmin = std::numeric_limits<double>::max();
-    for (const Kinematics& q : d.kin) rmin = std::min(rmin, q.radius);
-    choice.dt = s.dt > 0.0 ? s.dt : 1e-4;
-    choice.criterion = s.dt > 0.0 ? "given in the input" : "no springs: default 1e-4 s";
-    (void)rmin;
-  }
-  if (s.dt_factor != 1.0) {
-    choice.dt *= s.dt_factor;
-    choice.criterion += " x factor " + std::to_string(s.dt_factor);
-  }
-  return choice;
 }
 
 }  // namespace mdem::solver

@@ -94,10 +94,6 @@ struct Simulation::Impl {
   double ground_acc_x(double t) const {
     return model.loads.ground.x.empty() ? 0.0 : model.loads.ground.x.acc_at(t);
   }
-  double gravity_at(double t) const {
-    const double ramp = model.loads.gravity_ramp;
-    return ramp > 0.0 && t < ramp ? gravity * t / ramp : gravity;
-  }
 };
 
 }  // namespace mdem::solver

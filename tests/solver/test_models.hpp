@@ -1,6 +1,7 @@
 // Small hand-built models shared by the solver tests.
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "solver/model.hpp"
 
@@ -69,6 +70,87 @@ inline solver::Model compressed_block(int threads, double cohesion, double gravi
   model.name = "compressed block";
   model.scenario_text = "name: compressed block\n";
   return model;
+}
+
+// Two free discs of radius r on one pore-spring, centres `spacing` apart along x (≥ 2r: a gap,
+// so the element springs stay apart at small amplitude). Divisions a and b (the same name for
+// one division); a different-division pair takes the joint given.
+inline solver::Model two_discs(double r, double spacing, const solver::Material& ma, const solver::Material& mb,
+                               bool one_division, solver::JointKind joint = solver::JointKind::none) {
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int da = a.division_index("a");
+  const int db = one_division ? da : a.division_index("b");
+  a.add(0.0, 0.0, r, da);
+  a.add(spacing, 0.0, r, db);
+  model.materials = one_division ? std::vector<solver::Material>{ma} : std::vector<solver::Material>{ma, mb};
+  if (!one_division) a.joints.push_back({da, db, joint});
+  model.loads.gravity = 0.0;
+  return model;
+}
+
+// A bonded block of 8 + 7 discs (radius r) resting on a plane of fixed, overlapping small discs
+// (one support group "ground", so they never push each other), spaced r/16: the plane's bumps
+// tilt contact normals by at most asin((r/32)/(1.25 r)) = 1.4°, a geometric friction of ±0.025
+// on top of μ_c. Tilting by θ is done by turning gravity: g·cos θ normal to the plane and
+// g·sin θ along it as a constant body acceleration (eq. 8–9). Block discs come after the plane's.
+inline constexpr int kPlaneDiscs = 560;
+inline solver::Model block_on_plane(double theta, double mu, double r = 0.005) {
+  const double g = 9.80665;
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int plane = a.division_index("plane");
+  const int block = a.division_index("block");
+  const int ground = a.support_index("ground");
+  const double rp = r / 4.0, s = r / 16.0;
+  for (int i = 0; i < kPlaneDiscs; ++i) a.add(-0.02 + s * i, 0.0, rp, plane, ground);
+  const double z0 = r + rp;  // each bottom disc sits above a plane disc, touching it
+  for (int i = 0; i < 8; ++i) a.add(2.0 * r * i, z0, r, block);
+  for (int i = 0; i < 7; ++i) a.add(2.0 * r * i + r, z0 + std::sqrt(3.0) * r, r, block);
+  solver::Material m = stiff_material(1e7, 1e7);
+  m.contact_friction = mu;
+  m.dashpot_ratio = 0.3;
+  model.materials = {m, m};  // plane and block: no joint, so only element springs act between them
+  model.loads.gravity = g * std::cos(theta);
+  model.loads.ground.apply = solver::MotionApply::body;
+  model.loads.ground.x.dt = 1.0;
+  // Body load is −m·a_g: a_g = −g·sin θ pushes the block towards +x, down the slope.
+  model.loads.ground.x.acc.assign(10, -g * std::sin(theta));
+  model.loads.ground.x.vel.assign(10, 0.0);
+  model.loads.ground.x.disp.assign(10, 0.0);
+  return model;
+}
+
+// A bonded nx × nz lattice block of radius-r discs standing on a row of `ground` support discs
+// of the same division (so the bottom row is bonded to them), with the given ground motion.
+inline solver::Model block_on_ground(int nx, int nz, double r, const solver::Material& mat) {
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int div = a.division_index("block");
+  const int ground = a.support_index("ground");
+  const double h = std::sqrt(3.0) * r;
+  for (int k = 0; k <= nz; ++k)
+    for (int i = 0; i < nx; ++i) a.add(2.0 * r * (i + 0.5 * (k % 2)), h * k, r, div, k == 0 ? ground : 0);
+  model.materials = {mat};
+  model.loads.gravity = 0.0;
+  return model;
+}
+
+// A ground acceleration a(t) = A·sin(2πf t) sampled at dt with its exact velocity and displacement
+// (starting from rest at 0): v = A/ω (1 − cos ωt), u = A/ω·t − A/ω² sin ωt.
+inline solver::SampledMotion sine_motion(double amplitude, double frequency, double dt, double duration) {
+  solver::SampledMotion m;
+  m.dt = dt;
+  const double w = 2.0 * std::acos(-1.0) * frequency;
+  for (double t = 0.0; t <= duration + dt; t += dt) {
+    m.acc.push_back(amplitude * std::sin(w * t));
+    m.vel.push_back(amplitude / w * (1.0 - std::cos(w * t)));
+    m.disp.push_back(amplitude / w * t - amplitude / (w * w) * std::sin(w * t));
+  }
+  return m;
 }
 
 }  // namespace mdem::fixtures

@@ -98,19 +98,40 @@ TEST(PoreSpring, CrackedCarriesCompressionNotTension) {
   }
 }
 
-TEST(PoreSpring, CrackedSpringInSimulationCarriesNoTension) {
-  const double r = 0.005;
-  solver::Material mat = fixtures::stiff_material(1e7, 1e6);
-  mat.beta = 1.001;
-  mat.kn_contact = 0.0;  // isolate the pore-spring from the element spring
-  mat.ks_contact = 0.0;
-  // Pull apart until it cracks, then keep pulling: no tension may remain.
-  solver::Model model = pulled_pair(0.02, 0.0, mat, r);
+// Two free discs fly apart on one pore-spring that cracks by tension at a quarter of the
+// stretch it would reach: from then on no force may act, so their relative velocity stays what
+// energy conservation says, v² = v0² − k·s*²/m_red (s* = (β − 1)·L, the stretch at the break),
+// and they separate in a straight line. Watches the motion the integrator produces.
+TEST(PoreSpring, CrackedSpringLetsTwoDiscsSeparateFreely) {
+  const double r = 0.005, kn = 1e7, spacing = 2.2 * r, v0 = 0.02;  // relative speed [m/s]
+  solver::Material mat = fixtures::stiff_material(kn, 0.0);
+  mat.alpha = 1.2;
+  mat.kn_contact = 0.0;  // the gap keeps the element springs apart anyway
+  const double m = mat.density * std::acos(-1.0) * r * r * 0.1, mred = 0.5 * m;
+  const double w = std::sqrt(kn / mred), amplitude = v0 / w;
+  const double s_star = 0.5 * amplitude;  // the break at half the amplitude: v = v0·sqrt(3/4)
+  mat.beta = 1.0 + s_star / spacing;
+  solver::Model model = fixtures::two_discs(r, spacing, mat, mat, true);
+  model.settings.dt = 1e-3 / w;  // the stretch passes s* by at most v·Δt = 1.7e-3 s*
   solver::Simulation sim(std::move(model));
-  while (sim.cracks().empty()) ASSERT_TRUE(sim.step());
-  for (int k = 0; k < 100; ++k) ASSERT_TRUE(sim.step());
-  EXPECT_EQ(bond_force(sim, 0), 0.0);  // in tension: nothing
-  EXPECT_NE(sim.bonds().state[0], 0);
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  auto& d = const_cast<solver::Discs&>(sim.discs());
+  d.kin[0].vx = -0.5 * v0;
+  d.kin[1].vx = 0.5 * v0;
+  while (sim.cracks().empty() && sim.steps() < 100000) ASSERT_TRUE(sim.step());
+  ASSERT_EQ(sim.cracks().size(), 1u);
+  EXPECT_EQ(sim.cracks()[0].cause, static_cast<uint8_t>(solver::BondState::cracked_tension));
+  ASSERT_TRUE(sim.step());  // the step after the break: no force has acted since it
+  const double v_break = d.kin[1].vx - d.kin[0].vx, x_break = d.kin[1].x - d.kin[0].x, t_break = sim.time();
+  // The spring did work until the stretch passed s* (by at most 1.7e-3 s*): v² is low by at most
+  // k·(2·1.7e-3)·s*²/m_red = 3.4e-3·(v0²/4), i.e. v by 6e-4 of itself.
+  EXPECT_NEAR(v_break / (v0 * std::sqrt(0.75)), 1.0, 1e-3);
+  for (int k = 0; k < 20000; ++k) ASSERT_TRUE(sim.step());
+  // Free flight: the relative velocity is constant and the gap grows linearly (round-off only).
+  EXPECT_NEAR(d.kin[1].vx - d.kin[0].vx, v_break, 1e-12 * v0);
+  EXPECT_NEAR(d.kin[1].x - d.kin[0].x, x_break + v_break * (sim.time() - t_break), 1e-9 * spacing);
+  EXPECT_EQ(d.kin[0].vz, 0.0);
+  EXPECT_EQ(bond_force(sim, 0), 0.0);  // and the run file's bond force says so
 }
 
 // More bonds breaking in one step than the pair loop's lock-free buffer holds (64 + M/128):
