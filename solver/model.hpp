@@ -10,24 +10,48 @@
 namespace mdem::solver {
 
 // A motion sampled at a fixed step: acceleration, velocity and displacement consistent
-// with each other (records/ integrates and baseline-corrects). After the end: a = 0,
-// v and u hold their last values.
+// with each other (records/ integrates the piecewise-linear acceleration exactly and
+// baseline-corrects). Between samples a is linear, v quadratic and u cubic — the same exact
+// integrals — so supports driven by u(t) at any Δt feel the record's acceleration, not a jolt
+// at every sample (which linear interpolation of u would give: v piecewise constant).
+// After the end: a = 0, v and u hold their last values.
 struct SampledMotion {
   double dt = 0.0;
   std::vector<double> acc, vel, disp;
   bool empty() const { return acc.empty(); }
-  double acc_at(double t) const { return sample(acc, t, false); }
-  double vel_at(double t) const { return sample(vel, t, true); }
-  double disp_at(double t) const { return sample(disp, t, true); }
+  double acc_at(double t) const {
+    const Interval i = interval(t);
+    if (!i.inside) return 0.0;
+    return acc[i.k] + i.slope * i.s;
+  }
+  double vel_at(double t) const {
+    const Interval i = interval(t);
+    if (!i.inside) return i.before ? 0.0 : vel.back();
+    return vel[i.k] + acc[i.k] * i.s + 0.5 * i.slope * i.s * i.s;
+  }
+  double disp_at(double t) const {
+    const Interval i = interval(t);
+    if (!i.inside) return i.before ? 0.0 : disp.back();
+    return disp[i.k] + vel[i.k] * i.s + 0.5 * acc[i.k] * i.s * i.s + i.slope * i.s * i.s * i.s / 6.0;
+  }
 
  private:
-  double sample(const std::vector<double>& v, double t, bool hold) const {
-    if (v.empty() || dt <= 0.0 || t < 0.0) return 0.0;
-    const double s = t / dt;
-    const auto k = static_cast<std::size_t>(s);
-    if (k + 1 >= v.size()) return hold ? v.back() : 0.0;
-    const double w = s - static_cast<double>(k);
-    return v[k] * (1.0 - w) + v[k + 1] * w;
+  struct Interval {
+    bool inside = false, before = true;
+    std::size_t k = 0;
+    double s = 0.0, slope = 0.0;  // time since sample k [s], da/dt in the interval [m/s³]
+  };
+  Interval interval(double t) const {
+    Interval i;
+    if (acc.empty() || dt <= 0.0 || t < 0.0) return i;
+    i.before = false;
+    const auto k = static_cast<std::size_t>(t / dt);
+    if (k + 1 >= acc.size()) return i;
+    i.inside = true;
+    i.k = k;
+    i.s = t - static_cast<double>(k) * dt;
+    i.slope = (acc[k + 1] - acc[k]) / dt;
+    return i;
   }
 };
 

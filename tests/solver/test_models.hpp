@@ -139,18 +139,21 @@ inline solver::Model block_on_ground(int nx, int nz, double r, const solver::Mat
   return model;
 }
 
-// A ground acceleration a(t) = A·sin(2πf t) sampled at dt with its exact velocity and displacement
-// (starting from rest at 0): v = A/ω (1 − cos ωt), u = A/ω·t − A/ω² sin ωt.
+// A ground acceleration a(t) = A·sin(2πf t) sampled at dt, with v and u the exact integrals of
+// its linear interpolation from rest (as records::integrate makes them, so that the solver's
+// cubic u(t) is continuous across samples).
 inline solver::SampledMotion sine_motion(double amplitude, double frequency, double dt, double duration) {
   solver::SampledMotion m;
   m.dt = dt;
   const double w = 2.0 * std::acos(-1.0) * frequency;
-  for (double t = 0.0; t <= duration + dt; t += dt) {
-    m.acc.push_back(amplitude * std::sin(w * t));
-    m.vel.push_back(amplitude / w * (1.0 - std::cos(w * t)));
-    m.disp.push_back(amplitude / w * t - amplitude / (w * w) * std::sin(w * t));
+  const auto n = static_cast<std::size_t>(duration / dt) + 2;
+  for (std::size_t k = 0; k < n; ++k) m.acc.push_back(amplitude * std::sin(w * dt * static_cast<double>(k)));
+  m.vel.assign(n, 0.0);
+  m.disp.assign(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) {
+    m.vel[k] = m.vel[k - 1] + 0.5 * dt * (m.acc[k - 1] + m.acc[k]);
+    m.disp[k] = m.disp[k - 1] + dt * m.vel[k - 1] + dt * dt * (2.0 * m.acc[k - 1] + m.acc[k]) / 6.0;
   }
   return m;
 }
-
 }  // namespace mdem::fixtures

@@ -52,11 +52,10 @@ TEST(Supports, GroundDiscsFollowThePrescribedDisplacementExactly) {
 TEST(Supports, BaseShearOfARigidBlockIsMassTimesGroundAcceleration) {
   solver::Model model = fixtures::block_on_ground(6, 6, kR, stiff());
   model.loads.ground.apply = solver::MotionApply::support;
-  // The record sampled at the solver's step: the ground is at u(t_n) at every step, so it
-  // moves as smoothly as the sine (a coarser record's displacement, linear between samples,
-  // would jolt the base at each sample).
-  model.settings.dt = 5e-7;
-  model.loads.ground.x = fixtures::sine_motion(kA, kF, 5e-7, 0.2);
+  // Sampled at 1 ms, as `mdem run` prepares records, ~2000 steps per sample: between samples
+  // the ground follows the cubic u(t) of the record's linear acceleration. (With u linear
+  // between samples the base was jolted at every sample and this was off by 15%.)
+  model.loads.ground.x = fixtures::sine_motion(kA, kF, 1e-3, 0.2);
   const solver::SampledMotion motion = model.loads.ground.x;
   solver::Simulation sim(std::move(model));
   double mass = 0.0;
@@ -70,7 +69,7 @@ TEST(Supports, BaseShearOfARigidBlockIsMassTimesGroundAcceleration) {
     worst = std::max(worst, std::abs(sim.observe().base_shear - expected));
   }
   // Within 0.1% of the peak M·A: the block's flexibility gives (f/f_1)² ≈ 3·10⁻⁵ and what is
-  // left of the start-up transient about as much (measured: 1.2·10⁻⁴).
+  // left of the start-up transient about 10⁻⁴ (measured: 1.1·10⁻⁴).
   EXPECT_LT(worst, 1e-3 * mass * kA);
 }
 
@@ -94,8 +93,8 @@ TEST(Supports, BodyLoadAcceleratesAFreeBlockAtMinusGroundAcceleration) {
     peak = std::max(peak, std::abs(motion.vel_at(sim.time())));
   }
   // The same force on every disc: the centre of mass integrates the record's a(t), linear
-  // between samples, by the trapezoid rule; the record's v is the sine's exact integral, which
-  // differs from that of its linear interpolation by (ω·Δt_rec)²/12 = 3·10⁻⁶ of the peak.
+  // between samples, by the trapezoid rule, whose error on a linear a is zero but where a step
+  // straddles a sample: (Δt/Δt_rec)·(a jump in slope)·Δt² ≈ 10⁻¹⁰ of the peak per sample.
   EXPECT_GT(peak, 0.05);
-  EXPECT_LT(worst, 1e-5 * peak);
+  EXPECT_LT(worst, 1e-7 * peak);
 }
