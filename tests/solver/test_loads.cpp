@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "solver/simulation.hpp"
 #include "test_models.hpp"
@@ -29,13 +30,16 @@ TEST(Loads, GravityRampGivesTheCubicFall) {
   EXPECT_NEAR(sim.discs().kin[0].vz / (-0.5 * g * ramp - g * ramp), 1.0, 1e-9);
 }
 
-// A block with extra mass on its top row, on ground supports: once gravity has settled (ramped
-// over 50 ms, dashpots ζ = 0.3 on a block whose lowest mode is ~10³ Hz), the ground carries the
-// whole weight, (M + M_added)·g: the supports' vertical force sums to −(M + M_added)·g.
+// A lattice block with extra mass on its top row, on ground supports: once gravity has settled
+// (ramped over 50 ms, dashpots ζ = 0.3 on a block whose lowest mode is ~10³ Hz), the ground
+// carries the whole weight. The block's own mass is ρ·t per area (the disc density is ρ/φ with
+// φ = π/(2√3) for this lattice): ρ·t·2√3·r² per disc. The supports' vertical force sums to
+// −(M + M_added)·g.
 TEST(Loads, AddedMassWeighsOnTheSupports) {
   const double g = 9.80665, r = 0.005;
   solver::Material mat = fixtures::stiff_material(1e8, 4e7);
   mat.dashpot_ratio = 0.3;
+  mat.packing_fraction = std::numbers::pi / (2.0 * std::sqrt(3.0));
   solver::Model model = fixtures::block_on_ground(6, 6, r, mat);
   model.loads.gravity = g;
   model.loads.gravity_ramp = 0.05;
@@ -47,10 +51,7 @@ TEST(Loads, AddedMassWeighsOnTheSupports) {
   for (std::size_t k = 0; k < a.size(); ++k)
     if (a.z[k] > top - 0.5 * r) { model.added_mass[k] = 0.2; added += 0.2; }
   solver::Simulation sim(std::move(model));
-  double own = 0.0;
-  for (std::size_t k = 0; k < sim.discs().size(); ++k)
-    if (sim.discs().support[k] == 0) own += sim.discs().mass[k];
-  own -= added;
+  const double own = mat.density * 0.1 * 36 * 2.0 * std::sqrt(3.0) * r * r;  // 6 × 6 free discs, t = 0.1 m
   ASSERT_GT(added, own);  // the added mass dominates: leaving it out cannot pass
   while (sim.time() < 0.1) ASSERT_TRUE(sim.step()) << sim.instability();
   double reaction = 0.0;

@@ -170,3 +170,18 @@ TEST(PoreSpring, ManyBreaksInOneStepAreAllLoggedOnceInBondOrder) {
     EXPECT_EQ(logs[0][q].z, logs[1][q].z);
   }
 }
+
+// A cracked spring closed in compression and sliding fast: its dashpot may not push the
+// tangential force past the friction bound μ·F_n (the force the integrator applies, as the
+// force pass calls it). Intact, the same dashpot adds freely.
+TEST(PoreSpring, CrackedSpringTransmitsAtMostItsFrictionDashpotIncluded) {
+  solver::PairParams p{};
+  p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 1e9; p.pore_friction = 0.5; p.dashpot_ratio = 0.5;
+  const double L = 0.01, mred = 0.01, h = 1e-6;
+  const solver::laws::PairMotion sliding{L - 1e-6, 1.0, 0.0, 0.0, 1.0};  // compressed by 1 µm, v_t = 1 m/s
+  const auto cracked = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::cracked_shear);
+  EXPECT_NEAR(cracked.normal, -10.0, 1e-9);           // k·δ; no normal dashpot at v_n = 0
+  EXPECT_NEAR(cracked.shear, 0.5 * 10.0, 1e-9);       // μ·F_n, though k_s·v_t·h + dashpot ≈ 101 N
+  const auto intact = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::intact);
+  EXPECT_NEAR(intact.shear, 1e6 * 1.0 * h + 2.0 * 0.5 * std::sqrt(mred * 1e6) * 1.0, 1e-9);
+}

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "solver/laws/contact_spring.hpp"
 #include "solver/simulation.hpp"
 #include "test_models.hpp"
 
@@ -34,4 +35,19 @@ TEST(CoulombSlip, SlidesOnlyAboveFrictionAngle) {
   // The plane's bumps add ±0.025 to μ locally (±20% of sin θ − μ cos θ) but average out
   // over the 20 mm of travel; measured within 1%, so 10% is a safe bound.
   EXPECT_NEAR(slide / expected, 1.0, 0.10);
+}
+
+// A sliding contact transmits at most μ_c·F_n, its dashpot included (no viscous drag while it
+// slips); sticking, the dashpot adds to the spring.
+TEST(CoulombSlip, SlidingContactTransmitsAtMostItsFrictionDashpotIncluded) {
+  solver::PairParams p{};
+  p.kn_contact = 1e7; p.ks_contact = 1e6; p.contact_friction = 0.4; p.dashpot_ratio = 0.5;
+  const double mred = 0.01, h = 1e-6, overlap = 1e-6;  // F_n = 10 N
+  const solver::laws::PairMotion sliding{0.01, 1.0, 0.0, 0.0, 1.0};
+  const auto r = solver::laws::contact_force(p, sliding, mred, h, overlap, 0.0);
+  EXPECT_NEAR(r.normal, -10.0, 1e-12);
+  EXPECT_NEAR(r.shear, 4.0, 1e-12);
+  const solver::laws::PairMotion creeping{0.01, 1.0, 0.0, 0.0, 1e-4};
+  const auto s = solver::laws::contact_force(p, creeping, mred, h, overlap, 0.0);
+  EXPECT_NEAR(s.shear, 1e6 * 1e-4 * h + 2.0 * 0.5 * std::sqrt(mred * 1e6) * 1e-4, 1e-12);
 }
