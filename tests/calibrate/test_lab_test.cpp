@@ -38,15 +38,16 @@ mdem::solver::Material derived(const mc::LabSpecimen& s, double alpha, double po
   return mc::material_from_elastic(in);
 }
 
-// Elastic compression (unbreakable bonds) to 3e-4 in 40 bar-wave transits.
-mc::LabResult elastic(const mc::LabSpecimen& s, mdem::solver::Material m) {
+// An elastic test (unbreakable bonds) to 3e-4 in 40 bar-wave transits.
+mc::LabResult elastic(const mc::LabSpecimen& s, mdem::solver::Material m,
+                      mc::LabTestKind kind = mc::LabTestKind::compression) {
   m.beta = 2.0;
   m.cohesion = 1e30;
   mc::LabSettings ls;
   ls.strain_rate = mc::quasi_static_strain_rate(3e-4, s.height, std::sqrt(kE / kRho), 40.0);
   ls.max_strain = 3e-4;
   ls.sample_strain = 3e-6;
-  return mc::run_lab_test(s, m, mc::LabTestKind::compression, ls);
+  return mc::run_lab_test(s, m, kind, ls);
 }
 
 }  // namespace
@@ -76,21 +77,46 @@ TEST(AnalyseCurve, SecantModulusAndPoissonOfAParabola) {
   EXPECT_NEAR(r.poisson_ratio, 0.25, 1e-9);
 }
 
-TEST(VirtualTest, WaveSpeedStiffnessGivesTargetModulusOnALattice) {
-  // On a triangular lattice the affine field is the exact equilibrium, so the Vp/Vs springs give
-  // the target E up to the finite specimen (12 discs wide: free edges, grips): within 10%
-  // (measured −1.6%). ν comes out higher (0.26): in compression the element springs act only on
-  // the compressed (inclined) pairs, not on the stretched horizontal ones, so the sheet is softer
-  // laterally than the small-amplitude wave the springs were derived from.
+TEST(VirtualTest, WaveSpeedStiffnessGivesTheLatticeModulusAndPoissonRatio) {
+  // On a triangular lattice the affine field is the exact equilibrium (every disc is a centre of
+  // symmetry), so the Vp/Vs springs give the target E up to the finite specimen (12 discs wide:
+  // free edges, grips): within 10% (measured −1.6%).
+  //
+  // ν is the lattice's. Per bond at angle θ, C_xxxx gets kn·c⁴ + ks·c²s² and C_xxzz gets
+  // (kn − ks)·c²s², and uniaxial stress along z gives ν = C_xxzz / C_xxxx. Equal bonds at 0°, ±60°
+  // give DESIGN's ν = (kn − ks)/(3kn + ks), 0.2 here. But the element springs (a share 1 − w of
+  // each pair's stiffness) act only while discs overlap. In tension the horizontal pairs close
+  // and the inclined ones open, so the inclined pairs keep only the pore share w of kn and ks:
+  //   ν_t = 3w(kn − ks) / (8kn + w(kn + 3ks))                             (0.1667)
+  // In compression the horizontal pairs open, and their ks does not enter ν (c·s = 0 at 0°):
+  //   ν_c = 3(kn − b·ks) / (8w·kn + kn + 3b·ks),  b = w … 1                (0.268 … 0.238)
+  // where b is the share of ks that acts on the closing inclined pairs: all of it while their
+  // contacts stick, only w if the contacts slipped during the start-up transient.
+  // (Measured: ν_t 0.1659, ν_c 0.256.) Without element springs (w = 1) the same specimen gives
+  // 0.1988 for 0.2, so the free edges and grips shift ν by under 1%: 2% is the tolerance.
   mc::SpecimenGeometry g;
   g.triangular = true;
   g.diameter = 0.008;
   const mc::LabSpecimen s = mc::make_lab_specimen(g, 1);
-  const mc::LabResult r = elastic(s, derived(s, 1.5, 0.8));
-  ASSERT_TRUE(r.failure.empty()) << r.failure;
-  std::printf("lattice: E %.2f GPa (target 33), nu %.3f (target 0.2)\n", r.youngs_modulus / 1e9, r.poisson_ratio);
-  EXPECT_NEAR(r.youngs_modulus / kE, 1.0, 0.10);
-  EXPECT_NEAR(r.poisson_ratio, kNu, 0.08);
+  const double w = 0.8;
+  const mdem::solver::Material m = derived(s, 1.5, w);
+  // The composite springs of a touching pair (pore + element): the lattice's kn, ks.
+  const double kn = m.kn_pore + m.kn_contact, ks = m.ks_pore + m.ks_contact;
+  ASSERT_NEAR((kn - ks) / (3.0 * kn + ks), kNu, 1e-9);  // the springs are the lattice inversion of ν
+  const double nu_t = 3.0 * w * (kn - ks) / (8.0 * kn + w * (kn + 3.0 * ks));
+  const double nu_c_stick = 3.0 * (kn - ks) / (8.0 * w * kn + kn + 3.0 * ks);
+  const double nu_c_slip = 3.0 * (kn - w * ks) / (8.0 * w * kn + kn + 3.0 * w * ks);
+
+  const mc::LabResult c = elastic(s, m);
+  ASSERT_TRUE(c.failure.empty()) << c.failure;
+  const mc::LabResult t = elastic(s, m, mc::LabTestKind::tension);
+  ASSERT_TRUE(t.failure.empty()) << t.failure;
+  std::printf("lattice: E %.2f GPa (target 33); nu compression %.4f (%.4f ... %.4f), tension %.4f (%.4f)\n",
+              c.youngs_modulus / 1e9, c.poisson_ratio, nu_c_stick, nu_c_slip, t.poisson_ratio, nu_t);
+  EXPECT_NEAR(c.youngs_modulus / kE, 1.0, 0.10);
+  EXPECT_NEAR(t.poisson_ratio / nu_t, 1.0, 0.02);
+  EXPECT_GT(c.poisson_ratio, nu_c_stick * 0.98);
+  EXPECT_LT(c.poisson_ratio, nu_c_slip * 1.02);
 }
 
 TEST(VirtualTest, WaveSpeedStiffnessOnARandomPacking) {
