@@ -55,7 +55,7 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   # The paper's scenarios, run until they crack: 36 s / 395 s, 4 s / 40 s, 1 s / 12 s (21 s
   # busy). PaperScenarios.EveryBundledScenarioRunsShortened stays in: 1.7 s / 6 s.
   PaperScenarios.Fig10CracksConcentrateAtRebarCutOff
-  PaperScenarios.Fig5FrameCracksAtColumnFeetBeforeBeamJoints
+  PaperScenarios.Fig5FrameCracksOnlyAtColumnFeetAndBeamJoints
   PaperScenarios.Fig4CompressionCracksParallelToLoadMostlyByTension
   # `mdem run`s long enough to be killed or to fill a disk part way, then resumed:
   # 7 s / 48 s, 3 s / 24 s, 3 s / 24 s. (The other Resume.* and Checkpoint.* tests stay in.)

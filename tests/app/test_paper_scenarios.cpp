@@ -69,39 +69,75 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   Ran r = run_scenario("paper/fig4-specimen-compression.yaml", 6e-3);
   ASSERT_TRUE(r.stable) << r.sim->instability();
   const auto& s = *r.sim;
-  ASSERT_GT(s.cracks().size(), 50u);
-  int horizontal = 0, tension = 0;
+  auto horizontal = [&](int32_t i, int32_t j) {
+    const auto& a = r.initial[static_cast<std::size_t>(i)];
+    const auto& b = r.initial[static_cast<std::size_t>(j)];
+    return std::abs(b[0] - a[0]) > std::abs(b[1] - a[1]);
+  };
+  // Chance is this packing's own share of bonds nearer horizontal than vertical (0.471), not 0.5.
+  double bonds_h = 0.0;
+  const auto ends = s.bond_ends();
+  for (const auto& e : ends) bonds_h += horizontal(e[0], e[1]);
+  const double chance = bonds_h / static_cast<double>(ends.size());
+  ASSERT_GT(s.cracks().size(), 200u);  // measured 498, most by the peak at 2–3 ms
+  int h = 0, tension = 0;
   for (const auto& c : s.cracks()) {
-    const auto& a = r.initial[static_cast<std::size_t>(c.i)];
-    const auto& b = r.initial[static_cast<std::size_t>(c.j)];
-    const double dx = std::abs(b[0] - a[0]), dz = std::abs(b[1] - a[1]);
-    horizontal += dx > dz;
+    h += horizontal(c.i, c.j);
     tension += c.cause == static_cast<uint8_t>(solver::BondState::cracked_tension);
   }
   const double n = static_cast<double>(s.cracks().size());
-  // A random packing has as many bonds nearer horizontal as nearer vertical; "most" = over half.
-  EXPECT_GT(horizontal / n, 0.5) << horizontal << " of " << n;
-  EXPECT_GT(tension / n, 0.5) << tension << " of " << n;
+  // Measured 0.663 against 0.471. Were bonds broken regardless of direction, the share among
+  // ~500 cracks would scatter by sqrt(p(1 − p)/n) ≈ 0.022 about the chance level, so + 0.10 is
+  // 4.5 of those away from chance and still 0.09 below what the model gives.
+  EXPECT_GT(h / n, chance + 0.10) << h << " of " << n << " cracks nearer horizontal; bonds " << chance;
+  // "Most by tension": measured 0.962. Under compression, shear breaks would dominate if the
+  // shear criterion (eq. 7) gave way too early; 0.8 leaves 0.16 for changes of the mix.
+  EXPECT_GT(tension / n, 0.8) << tension << " of " << n;
 }
 
-// Fig. 5: "In stage 2, shear cracks appear at the foot of the frame ... In stage 3 concentrated
-// stress acts on the beam-column connections": the column feet crack before the joints.
-TEST(PaperScenarios, Fig5FrameCracksAtColumnFeetBeforeBeamJoints) {
-  double first_foot = -1.0, first_joint = -1.0;
-  std::size_t seen = 0;
-  const double joint_z = 3.0 - 0.3 - 0.3;  // within a beam depth below the beam's soffit
-  Ran r = run_scenario("paper/fig5-frame-impulse.yaml", 0.15, [&](const solver::Simulation& s) {
-    const auto& c = s.cracks();
-    for (; seen < c.size(); ++seen) {
-      if (c[seen].z < 0.2 + 0.3 && first_foot < 0) first_foot = c[seen].time;
-      if (c[seen].z > joint_z && first_joint < 0) first_joint = c[seen].time;
-    }
-    return first_foot >= 0 && first_joint >= 0;
-  });
+// Fig. 5: the frame under a horizontal impulse cracks at the column feet and at the beam-column
+// joints. The model cracks only there: a through crack across each column one row above the
+// footing, and a crack in each beam end at the column face (24 and 23 of 47 cracks by the end
+// of the pulse, at 80 ms; the middle of the columns and of the beam stay whole). The paper's
+// order (feet in stage 2, joints in stage 3) is not asserted: here the feet crack at 55.1 ms and
+// the joints at 56.9 ms, both at the peak of the pulse, so the order rests on 2 ms that any change
+// of the laws can flip; and the paper's foot cracks are by shear, ours by tension.
+TEST(PaperScenarios, Fig5FrameCracksOnlyAtColumnFeetAndBeamJoints) {
+  const double footing = 0.2, width = 0.3, depth = 0.3, span = 3.0, soffit = 3.0 - depth;
+  // Within one beam depth of a column foot, or of a column face at the beam.
+  auto near_column = [&](double x) { return x < width + depth || x > span - width - depth; };
+  auto foot = [&](double x, double z) { return z > 0.0 && z < footing + depth && near_column(x); };
+  auto joint = [&](double x, double z) { return z > soffit - depth && near_column(x); };
+  Ran r = run_scenario("paper/fig5-frame-impulse.yaml", 0.085);  // the pulse ends at 80 ms
   ASSERT_TRUE(r.stable) << r.sim->instability();
-  ASSERT_GE(first_foot, 0.0) << "no crack at the column feet";
-  ASSERT_GE(first_joint, 0.0) << "no crack at the beam joints";
-  EXPECT_LT(first_foot, first_joint);
+  const auto& s = *r.sim;
+  // The four hinge regions hold 36% of the bonds: were cracks spread by bond count, 64% would
+  // fall elsewhere.
+  double in_regions = 0.0;
+  const auto ends = s.bond_ends();
+  for (const auto& e : ends) {
+    const auto& a = r.initial[static_cast<std::size_t>(e[0])];
+    const auto& b = r.initial[static_cast<std::size_t>(e[1])];
+    const double x = 0.5 * (a[0] + b[0]), z = 0.5 * (a[1] + b[1]);
+    in_regions += foot(x, z) || joint(x, z);
+  }
+  const double share = in_regions / static_cast<double>(ends.size());
+  ASSERT_LT(share, 0.5);
+  int left_foot = 0, right_foot = 0, left_joint = 0, right_joint = 0, elsewhere = 0;
+  for (const auto& c : s.cracks()) {
+    const bool left = c.x < 0.5 * span;
+    if (foot(c.x, c.z)) ++(left ? left_foot : right_foot);
+    else if (joint(c.x, c.z)) ++(left ? left_joint : right_joint);
+    else ++elsewhere;
+  }
+  // Each of the four cracks measured 11 or 12 broken springs (a column is 12 discs wide); 5
+  // asks for a crack at least a column half through.
+  EXPECT_GE(left_foot, 5);
+  EXPECT_GE(right_foot, 5);
+  EXPECT_GE(left_joint, 5);
+  EXPECT_GE(right_joint, 5);
+  // Measured none elsewhere; a few stray cracks are allowed, not a spread.
+  EXPECT_LE(elsewhere, 3) << "share of bonds in the hinge regions " << share;
 }
 
 // Fig. 10: "an additional horizontal crack is present approximately at the top of the
@@ -111,6 +147,7 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
   Ran r = run_scenario("paper/fig10-rc-short-rebars-sine.yaml", 0.45);
   ASSERT_TRUE(r.stable) << r.sim->instability();
   const auto& s = *r.sim;
+  ASSERT_GE(division_of(s, "rebar"), 0);
   const double cut = 1.5, band = 0.25;  // half of the 3 m pier; bands of five disc rows
   int at = 0, above = 0, below = 0;
   for (const auto& c : s.cracks()) {
@@ -118,8 +155,10 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
     else if (c.z >= cut + band / 2 && c.z < cut + 1.5 * band) ++above;
     else if (c.z <= cut - band / 2 && c.z > cut - 1.5 * band) ++below;
   }
-  EXPECT_GT(at, above);
-  EXPECT_GT(at, below);
-  EXPECT_GT(at, 0);
-  EXPECT_GE(division_of(s, "rebar"), 0);
+  // Measured at 88, below 49, above 10 (of 446). Counts of this size scatter by about their
+  // square root: 88 − 1.3·49 = 24 is over twice sqrt(88 + 49), and 88 − 3·10 = 58 six times
+  // sqrt(98).
+  EXPECT_GT(at, 40);
+  EXPECT_GT(at, 1.3 * below) << at << " at the cut-off, " << below << " below";
+  EXPECT_GT(at, 3 * above) << at << " at the cut-off, " << above << " above";
 }
