@@ -9,6 +9,7 @@
 #include "app/calibrate_command.hpp"
 #include "app/material_file.hpp"
 #include "mdem/input_error.hpp"
+#include "scratch_dir.hpp"
 
 namespace ma = mdem::app;
 namespace fs = std::filesystem;
@@ -67,13 +68,6 @@ ma::MaterialFile sample() {
   return m;
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 std::string error_of(const fs::path& p) {
   try {
     ma::load_material_file(p.string());
@@ -86,7 +80,7 @@ std::string error_of(const fs::path& p) {
 }  // namespace
 
 TEST(MaterialFile, RoundTripKeepsEveryField) {
-  const fs::path dir = temp_dir("mdem_test_material_rt");
+  const mdem::test::ScratchDir dir;
   const ma::MaterialFile m = sample();
   ma::write_material_file((dir / "c30.material.yaml").string(), m);
   EXPECT_FALSE(fs::exists(dir / "c30.material.yaml.partial"));
@@ -114,11 +108,10 @@ TEST(MaterialFile, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(r.fit->reachable_ratio_high, 30.3);
   EXPECT_EQ(r.fit->note, m.fit->note);
   EXPECT_EQ(r.curves, m.curves);
-  fs::remove_all(dir);
 }
 
 TEST(MaterialFile, ErrorsAreLocated) {
-  const fs::path dir = temp_dir("mdem_test_material_err");
+  const mdem::test::ScratchDir dir;
   ma::write_material_file((dir / "m.yaml").string(), sample());
   std::stringstream text;
   text << std::ifstream(dir / "m.yaml").rdbuf();
@@ -129,7 +122,6 @@ TEST(MaterialFile, ErrorsAreLocated) {
   EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("micro.kn_pore: expected a positive stiffness"), std::string::npos) << e;
   EXPECT_NE(error_of(dir / "missing.yaml").find("file not found"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(MaterialFor, ScalesWithThicknessAndDiameterAndWarns) {
@@ -170,7 +162,7 @@ TEST(MaterialFor, TriangularLatticeTakesTheLatticeSprings) {
 TEST(CalibrateCommand, WritesMaterialAndCurves) {
   // A tiny mix (two seeds of ~100 discs) end to end: material.yaml that `mdem run` can read,
   // the curves as CSV and .h5, exit status 0.
-  const fs::path dir = temp_dir("mdem_test_calibrate_cmd");
+  const mdem::test::ScratchDir dir;
   std::ofstream(dir / "tiny.mix.yaml") << "mix: tiny\nyoungs_modulus: 33 GPa\npoisson_ratio: 0.2\n"
                                           "density: 2400 kg/m3\ncompressive_strength: 30 MPa\n"
                                           "tensile_strength: 2.9 MPa\ngravel: {min_diameter: 4 mm, max_diameter: 8 mm}\n"
@@ -195,5 +187,4 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   EXPECT_EQ(header, "test,seed,time,strain,gauge_strain,stress,lateral_strain,cracks_tension,cracks_shear");
   EXPECT_GT(m.micro.kn_pore, 0.0);
   EXPECT_GT(m.measured->youngs_modulus, 0.0);
-  fs::remove_all(dir);
 }

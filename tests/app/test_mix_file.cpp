@@ -10,6 +10,7 @@
 
 #include "app/mix_file.hpp"
 #include "mdem/input_error.hpp"
+#include "scratch_dir.hpp"
 
 namespace ma = mdem::app;
 
@@ -150,8 +151,7 @@ TEST(MixFile, BadMixesGiveOneLocatedLine) {
 
 TEST(MixFile, CalibrateExitsWithStatusTwoOnABadMix) {
   // The CLI prints the one line and exits 2 (docs/input-format.md, "Errors").
-  const auto dir = std::filesystem::temp_directory_path() / "mdem_test_mix_file";
-  std::filesystem::create_directories(dir);
+  const mdem::test::ScratchDir dir;
   const auto mix = dir / "bad.mix.yaml";
   std::ofstream(mix) << replaced(kC30, "poisson_ratio: 0.2", "poisson_ratio: 0.5");
   const std::string cmd = std::string(MDEM_BINARY) + " calibrate " + mix.string() + " -o " +
@@ -164,5 +164,4 @@ TEST(MixFile, CalibrateExitsWithStatusTwoOnABadMix) {
   std::getline(err, line);
   EXPECT_NE(line.find("bad.mix.yaml:3:16: poisson_ratio:"), std::string::npos) << line;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.material.yaml"));
-  std::filesystem::remove_all(dir);
 }
