@@ -185,6 +185,17 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "test,seed,time,strain,gauge_strain,stress,lateral_strain,cracks_tension,cracks_shear");
-  EXPECT_GT(m.micro.kn_pore, 0.0);
-  EXPECT_GT(m.measured->youngs_modulus, 0.0);
+  // The file holds what the calibration measured against the mix's targets. E is fitted first
+  // and meets the calibrator's 5% (measured +0.0%). Two seeds of ~100 discs and NLopt's budget
+  // leave the strengths about 5% off (measured f'c −5.0%, f_t +5.3%; the file's note says so):
+  // 10% is twice that. A broken law is orders off (a cracked spring that keeps its tensile
+  // force gave f_t = 47 460 MPa).
+  EXPECT_DOUBLE_EQ(m.target->compressive_strength, 30e6);
+  EXPECT_DOUBLE_EQ(m.target->tensile_strength, 2.9e6);
+  EXPECT_NEAR(m.measured->youngs_modulus / 33e9, 1.0, 0.05);
+  EXPECT_NEAR(m.measured->compressive_strength / 30e6, 1.0, 0.10);
+  EXPECT_NEAR(m.measured->tensile_strength / 2.9e6, 1.0, 0.10);
+  EXPECT_EQ(m.fit->reached, m.fit->note.empty()) << m.fit->note;
+  // The pore share w = k_pore/(k_pore + k_contact) of the mix (0.8 by default) is what the file holds.
+  EXPECT_NEAR(m.micro.kn_pore / (m.micro.kn_pore + m.micro.kn_contact), 0.8, 1e-6);
 }
