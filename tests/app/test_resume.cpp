@@ -232,9 +232,12 @@ TEST(Resume, FullDiskStopsTheRunAndKeepsTheLastCheckpoint) {
   const std::string ref = reference(scenario);
   const std::string out = (work_dir() / "full.h5").string();
   remove_run(out);
-  // No file may grow past 550 kB (the finished one has ~660): a checkpoint copy or the output
-  // itself fails part way, after some checkpoints were written.
-  const Result full = run_mdem({"run", scenario, "-o", out, "-q", "--checkpoint-every", "1000"}, 550000);
+  // No file may grow past 5/6 of the finished run's size: frames and series are written at a
+  // steady rate, so the output (or a checkpoint copy, which is larger by the state) fails about
+  // 5/6 of the way through, after some 35 of the ~45 checkpoints. Taken from the reference, not a
+  // byte count, so it holds when the file's layout changes.
+  const auto limit = static_cast<rlim_t>(fs::file_size(ref) * 5 / 6);
+  const Result full = run_mdem({"run", scenario, "-o", out, "-q", "--checkpoint-every", "1000"}, limit);
   ASSERT_EQ(full.code, 5) << full.output;
   EXPECT_NE(full.output.find("output failed"), std::string::npos) << full.output;
   EXPECT_NE(full.output.find("mdem run --resume " + out), std::string::npos) << full.output;
