@@ -2,6 +2,7 @@
 // a rerun recalls them bit for bit instead of simulating them, and a torn last record (kill -9
 // while writing) costs that one test only.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -32,7 +33,8 @@ void expect_same(const mc::Evaluation& a, const mc::Evaluation& b) {
 }  // namespace
 
 TEST(Journal, RerunRecallsFinishedTestsAndATornRecordCostsOneTest) {
-  const fs::path path = fs::temp_directory_path() / "mdem-test-journal.journal";
+  // Named with the pid: two build trees may run this test at the same time.
+  const fs::path path = fs::temp_directory_path() / ("mdem-test-journal-" + std::to_string(::getpid()) + ".journal");
   fs::remove(path);
   const mc::Mix mix = two_seed_mix();
   const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, 1);

@@ -7,14 +7,14 @@
 #include <sstream>
 
 #include "reports/calibration_report.hpp"
+#include "run_h5.hpp"
 
 namespace fs = std::filesystem;
 
 TEST(CalibrationReport, CurvesFileGivesFiguresAndTargets) {
   const std::string curves = std::string(MDEM_SOURCE_DIR) + "/materials/c30.curves.h5";
   ASSERT_TRUE(mdem::reports::is_calibration_file(curves));
-  const fs::path out = fs::temp_directory_path() / "mdem_calibration_report";
-  fs::remove_all(out);
+  const fs::path out = mdem::reports::test::temp_dir("calibration_report");  // name + pid, empty
   mdem::reports::generate_calibration_report(curves, out.string());
   for (const char* f : {"report.html", "summary.json", "figures/compression_stress_strain.png",
                         "figures/tension_stress_strain.png"})
