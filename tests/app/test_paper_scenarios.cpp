@@ -57,8 +57,21 @@ TEST(PaperScenarios, EveryBundledScenarioRunsShortened) {
       app::Scenario sc = app::load_scenario(entry.path().string());
       sc.model.settings.threads = 1;  // ctest runs tests side by side: one thread each
       solver::Simulation sim(std::move(sc.model));
+      const auto start = sim.initial_positions();
       for (int k = 0; k < 300; ++k) ASSERT_TRUE(sim.step()) << entry.path() << ": " << sim.instability();
-      EXPECT_GT(sim.bonds().size(), sim.discs().size()) << entry.path();
+      double moved = 0.0;  // largest displacement over radius
+      for (std::size_t k = 0; k < start.size(); ++k)
+        moved = std::max(moved, std::hypot(sim.discs().kin[k].x - start[k][0], sim.discs().kin[k].z - start[k][1]) /
+                                    sim.discs().kin[k].radius);
+      std::printf("%s: %zu cracks, largest move %.3g radii after %.3g s\n", entry.path().filename().c_str(),
+                  sim.cracks().size(), moved, sim.time());
+      // Each model starts at rest on its natural lengths and its loads start gently (gravity
+      // ramps, pulses start later), so the first 300 steps (under 2 ms) break nothing and move
+      // no disc far: measured at most 1.5e-5 radii, except Fig. 4's platens, driven at 0.1 m/s
+      // (3.3e-3 radii). A bond made at the wrong length, overlapping members or a spring scale
+      // off by a factor would throw discs apart at once; 1% of a radius is three times the platen.
+      EXPECT_TRUE(sim.cracks().empty()) << entry.path();
+      EXPECT_LT(moved, 0.01) << entry.path();
     }
   EXPECT_EQ(count, 8);  // seven cases of the paper and the El Centro demo
 }
