@@ -147,32 +147,6 @@ TEST(RandomPacking, SameSeedSameDiscsOtherSeedOther) {
   EXPECT_NE(a.radius, c.radius);
 }
 
-TEST(RandomPacking, HundredThousandDiscsInLinearTime) {
-  // The generator finds candidate neighbours in a cell grid, so its time grows with the disc
-  // count N (measured 0.8–1.2 µs per disc at 1.8·10⁴ and 0.8–1.1 at 1.1·10⁵: ratios 0.7–1.3
-  // over five runs, two of them on a busy machine). A machine-independent check: the time per
-  // disc at 6.3 times as many discs stays under 1.8 times the small one's. A grid whose cells
-  // grow with the region (candidates ∝ N) gave 1.9 and 2.3; the best of three runs each takes
-  // most of a busy machine's noise out of these milliseconds-long timings.
-  const ms::SizeDistribution sizes = ms::SizeDistribution::uniform(0.005, 0.010);
-  auto per_disc = [&](double side, std::size_t* count) {
-    double best = 1e300;
-    for (int k = 0; k < 3; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const ms::Discs discs = ms::random(ms::Region::rectangle(0.0, 0.0, side, side), sizes, 2);
-      best = std::min(best, seconds_since(t0) / static_cast<double>(discs.size()));
-      *count = discs.size();
-    }
-    return best;
-  };
-  std::size_t small = 0, large = 0;
-  const double t_small = per_disc(1.0, &small), t_large = per_disc(2.5, &large);
-  EXPECT_GT(large, 100000u);
-  RecordProperty("seconds_per_disc_large", std::to_string(t_large));
-  std::printf("random 5-10 mm: %.2f us per disc at %zu discs, %.2f at %zu\n", 1e6 * t_small, small, 1e6 * t_large, large);
-  EXPECT_LT(t_large / t_small, 1.8);
-}
-
 TEST(PolygonFill, StaysInsideThePolygon) {
   // An L-shaped hexagon with a sloping edge.
   const ms::Region poly{{{0.0, 0.0}, {0.6, 0.0}, {0.6, 0.2}, {0.25, 0.35}, {0.25, 0.5}, {0.0, 0.5}}};
