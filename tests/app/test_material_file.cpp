@@ -9,6 +9,7 @@
 #include "app/calibrate_command.hpp"
 #include "app/material_file.hpp"
 #include "mdem/input_error.hpp"
+#include "scratch_dir.hpp"
 
 namespace ma = mdem::app;
 namespace fs = std::filesystem;
@@ -67,13 +68,6 @@ ma::MaterialFile sample() {
   return m;
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 std::string error_of(const fs::path& p) {
   try {
     ma::load_material_file(p.string());
@@ -86,7 +80,7 @@ std::string error_of(const fs::path& p) {
 }  // namespace
 
 TEST(MaterialFile, RoundTripKeepsEveryField) {
-  const fs::path dir = temp_dir("mdem_test_material_rt");
+  const mdem::test::ScratchDir dir;
   const ma::MaterialFile m = sample();
   ma::write_material_file((dir / "c30.material.yaml").string(), m);
   EXPECT_FALSE(fs::exists(dir / "c30.material.yaml.partial"));
@@ -114,11 +108,10 @@ TEST(MaterialFile, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(r.fit->reachable_ratio_high, 30.3);
   EXPECT_EQ(r.fit->note, m.fit->note);
   EXPECT_EQ(r.curves, m.curves);
-  fs::remove_all(dir);
 }
 
 TEST(MaterialFile, ErrorsAreLocated) {
-  const fs::path dir = temp_dir("mdem_test_material_err");
+  const mdem::test::ScratchDir dir;
   ma::write_material_file((dir / "m.yaml").string(), sample());
   std::stringstream text;
   text << std::ifstream(dir / "m.yaml").rdbuf();
@@ -129,7 +122,6 @@ TEST(MaterialFile, ErrorsAreLocated) {
   EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("micro.kn_pore: expected a positive stiffness"), std::string::npos) << e;
   EXPECT_NE(error_of(dir / "missing.yaml").find("file not found"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(MaterialFor, ScalesWithThicknessAndDiameterAndWarns) {
@@ -170,7 +162,7 @@ TEST(MaterialFor, TriangularLatticeTakesTheLatticeSprings) {
 TEST(CalibrateCommand, WritesMaterialAndCurves) {
   // A tiny mix (two seeds of ~100 discs) end to end: material.yaml that `mdem run` can read,
   // the curves as CSV and .h5, exit status 0.
-  const fs::path dir = temp_dir("mdem_test_calibrate_cmd");
+  const mdem::test::ScratchDir dir;
   std::ofstream(dir / "tiny.mix.yaml") << "mix: tiny\nyoungs_modulus: 33 GPa\npoisson_ratio: 0.2\n"
                                           "density: 2400 kg/m3\ncompressive_strength: 30 MPa\n"
                                           "tensile_strength: 2.9 MPa\ngravel: {min_diameter: 4 mm, max_diameter: 8 mm}\n"
@@ -193,7 +185,17 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "test,seed,time,strain,gauge_strain,stress,lateral_strain,cracks_tension,cracks_shear");
-  EXPECT_GT(m.micro.kn_pore, 0.0);
-  EXPECT_GT(m.measured->youngs_modulus, 0.0);
-  fs::remove_all(dir);
+  // The file holds what the calibration measured against the mix's targets. E is fitted first
+  // and meets the calibrator's 5% (measured +0.0%). Two seeds of ~100 discs and NLopt's budget
+  // leave the strengths about 5% off (measured f'c −5.0%, f_t +5.3%; the file's note says so):
+  // 10% is twice that. A broken law is orders off (a cracked spring that keeps its tensile
+  // force gave f_t = 47 460 MPa).
+  EXPECT_DOUBLE_EQ(m.target->compressive_strength, 30e6);
+  EXPECT_DOUBLE_EQ(m.target->tensile_strength, 2.9e6);
+  EXPECT_NEAR(m.measured->youngs_modulus / 33e9, 1.0, 0.05);
+  EXPECT_NEAR(m.measured->compressive_strength / 30e6, 1.0, 0.10);
+  EXPECT_NEAR(m.measured->tensile_strength / 2.9e6, 1.0, 0.10);
+  EXPECT_EQ(m.fit->reached, m.fit->note.empty()) << m.fit->note;
+  // The pore share w = k_pore/(k_pore + k_contact) of the mix (0.8 by default) is what the file holds.
+  EXPECT_NEAR(m.micro.kn_pore / (m.micro.kn_pore + m.micro.kn_contact), 0.8, 1e-6);
 }

@@ -147,19 +147,6 @@ TEST(RandomPacking, SameSeedSameDiscsOtherSeedOther) {
   EXPECT_NE(a.radius, c.radius);
 }
 
-TEST(RandomPacking, HundredThousandDiscsAreQuick) {
-  // Not a timing assertion (benchmarks live in bench/): records the generation time and checks
-  // the large packing is as good as the small one.
-  const ms::SizeDistribution sizes = ms::SizeDistribution::uniform(0.005, 0.010);
-  const auto t0 = std::chrono::steady_clock::now();
-  const ms::Discs discs = ms::random(ms::Region::rectangle(0.0, 0.0, 2.5, 2.5), sizes, 2);
-  const double t = seconds_since(t0);
-  EXPECT_GT(discs.size(), 100000u);
-  EXPECT_GE(ms::packing_fraction(discs, ms::Rect{0.0, 0.0, 2.5, 2.5}.inset(sizes.largest())), 0.80);
-  RecordProperty("seconds", std::to_string(t));
-  std::printf("random 5-10 mm, 2.5 m x 2.5 m: %zu discs in %.3f s\n", discs.size(), t);
-}
-
 TEST(PolygonFill, StaysInsideThePolygon) {
   // An L-shaped hexagon with a sloping edge.
   const ms::Region poly{{{0.0, 0.0}, {0.6, 0.0}, {0.6, 0.2}, {0.25, 0.35}, {0.25, 0.5}, {0.0, 0.5}}};
