@@ -23,12 +23,18 @@ solver::Material stiff() {
   return mat;
 }
 
+// The stiff block on ground supports that follow the sine sampled at record_dt.
+solver::Model driven_block(double record_dt) {
+  solver::Model model = fixtures::block_on_ground(6, 6, kR, stiff());
+  model.loads.ground.apply = solver::MotionApply::support;
+  model.loads.ground.x = fixtures::sine_motion(kA, kF, record_dt, 0.2);
+  return model;
+}
+
 }  // namespace
 
 TEST(Supports, GroundDiscsFollowThePrescribedDisplacementExactly) {
-  solver::Model model = fixtures::block_on_ground(6, 6, kR, stiff());
-  model.loads.ground.apply = solver::MotionApply::support;
-  model.loads.ground.x = fixtures::sine_motion(kA, kF, 1e-4, 0.2);
+  solver::Model model = driven_block(1e-4);
   const solver::SampledMotion motion = model.loads.ground.x;
   solver::Simulation sim(std::move(model));
   const auto x0 = sim.initial_positions();
@@ -50,12 +56,10 @@ TEST(Supports, GroundDiscsFollowThePrescribedDisplacementExactly) {
 // A rigid block carried by the ground needs the force M·a_g (Newton): the base shear, the
 // force the structure exerts on the ground (docs/output.md), is −M·a_g(t).
 TEST(Supports, BaseShearOfARigidBlockIsMassTimesGroundAcceleration) {
-  solver::Model model = fixtures::block_on_ground(6, 6, kR, stiff());
-  model.loads.ground.apply = solver::MotionApply::support;
   // Sampled at 1 ms, as `mdem run` prepares records, ~2000 steps per sample: between samples
   // the ground follows the cubic u(t) of the record's linear acceleration. (With u linear
   // between samples the base was jolted at every sample and this was off by 15%.)
-  model.loads.ground.x = fixtures::sine_motion(kA, kF, 1e-3, 0.2);
+  solver::Model model = driven_block(1e-3);
   const solver::SampledMotion motion = model.loads.ground.x;
   solver::Simulation sim(std::move(model));
   double mass = 0.0;
