@@ -45,11 +45,21 @@ struct ExactStep {
 // At T/100 a peak is missed by at most 1 − cos(π/100) ≈ 5e-4.
 constexpr double substeps_per_period = 100;
 
-// Peak |u| of the oscillator of period T under acc, from rest.
-double peak_displacement(const TimeSeries& acc, double T, double zeta) {
+struct Peaks {
+  double displacement = 0;  // max |u| [m]
+  double acceleration = 0;  // max |ü + a_g| = |2ζωu̇ + ω²u| [m/s²], from the equation of motion
+};
+
+// Peaks of the oscillator of period T under acc, from rest.
+Peaks peaks(const TimeSeries& acc, double T, double zeta, SpectrumWindow window) {
   const double omega = 2 * std::numbers::pi / T;
   const auto& ag = acc.values;
-  double u = 0, v = 0, peak = 0;
+  double u = 0, v = 0;
+  Peaks peak;
+  const auto record = [&] {
+    peak.displacement = std::max(peak.displacement, std::abs(u));
+    peak.acceleration = std::max(peak.acceleration, std::abs(2 * zeta * omega * v + omega * omega * u));
+  };
   if (ag.size() >= 2) {
     const auto sub = static_cast<std::size_t>(std::max(1.0, std::ceil(acc.dt / (T / substeps_per_period))));
     const ExactStep step(omega, zeta, acc.dt / double(sub));
@@ -58,34 +68,38 @@ double peak_displacement(const TimeSeries& acc, double T, double zeta) {
         const double p0 = -(ag[k] + (ag[k + 1] - ag[k]) * double(j) / double(sub));
         const double p1 = -(ag[k] + (ag[k + 1] - ag[k]) * double(j + 1) / double(sub));
         step.advance(u, v, p0, p1);
-        peak = std::max(peak, std::abs(u));
+        record();
       }
     }
   }
+  if (window == SpectrumWindow::record_only) return peak;
   // Free vibration after the end: its largest excursion comes within one period.
   const ExactStep free_step(omega, zeta, T / substeps_per_period);
   for (int j = 0; j < int(substeps_per_period); ++j) {
     free_step.advance(u, v, 0, 0);
-    peak = std::max(peak, std::abs(u));
+    record();
   }
   return peak;
 }
 
 }  // namespace
 
-ResponseSpectrum response_spectrum(const TimeSeries& acc, std::span<const double> periods, double damping) {
+ResponseSpectrum response_spectrum(const TimeSeries& acc, std::span<const double> periods, double damping,
+                                   SpectrumWindow window) {
   if (!(damping >= 0 && damping < 1))
     throw InputError("spectrum.damping: expected a fraction of critical in [0, 1), got " + format_number(damping));
   ResponseSpectrum rs;
   rs.damping = damping;
   for (double T : periods) {
     require_non_negative(T, "spectrum.periods");
-    double sd = 0, psa = 0, psv = 0;
+    double sd = 0, psa = 0, psv = 0, sa = 0;
     if (T == 0) {
-      psa = peak_abs(acc);
+      psa = sa = peak_abs(acc);
     } else {
       const double omega = 2 * std::numbers::pi / T;
-      sd = peak_displacement(acc, T, damping);
+      const Peaks p = peaks(acc, T, damping, window);
+      sd = p.displacement;
+      sa = p.acceleration;
       psv = omega * sd;
       psa = omega * omega * sd;
     }
@@ -93,6 +107,7 @@ ResponseSpectrum response_spectrum(const TimeSeries& acc, std::span<const double
     rs.sd.push_back(sd);
     rs.psv.push_back(psv);
     rs.psa.push_back(psa);
+    rs.sa.push_back(sa);
   }
   return rs;
 }
