@@ -8,6 +8,7 @@
 
 #include "app/material_file.hpp"
 #include "app/yaml_reader.hpp"
+#include "mdem/constants.hpp"
 #include "records/records.hpp"
 #include "structures/templates.hpp"
 
@@ -350,7 +351,7 @@ Scenario read(const Node& root, const std::string& text) {
   if (auto g = load.optional("gravity")) {
     const std::string w = g->text();
     if (w == "on" || w == "off" || w == "yes" || w == "no" || w == "true" || w == "false")
-      loads.gravity = g->boolean() ? 9.80665 : 0.0;
+      loads.gravity = g->boolean() ? standard_gravity : 0.0;
     else
       loads.gravity = g->quantity_non_negative(D::acceleration);
   }

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include "mdem/constants.hpp"
+
 namespace mdem::app {
 namespace {
 
@@ -22,7 +24,7 @@ struct Unit {
 // One spelling per unit; "^2", "²", "^3", "³", "µ" and "°" are normalised before lookup.
 // Spellings are unique across dimensions, which is why "g" is standard gravity and there is no gram.
 constexpr double pi = std::numbers::pi;
-constexpr double psi = 6894.757293168361;  // lbf/in² = 0.45359237 kg · 9.80665 m/s² / (0.0254 m)²
+constexpr double psi = 0.45359237 * standard_gravity / (0.0254 * 0.0254);  // lbf/in², exactly by definition
 constexpr std::array kUnits{
     Unit{"%", Dimension::dimensionless, 1, 100},
     Unit{"‰", Dimension::dimensionless, 1, 1000},
@@ -61,7 +63,7 @@ constexpr std::array kUnits{
     Unit{"mm/s2", Dimension::acceleration, 1, 1000},
     Unit{"gal", Dimension::acceleration, 1, 100},
     Unit{"Gal", Dimension::acceleration, 1, 100},
-    Unit{"g", Dimension::acceleration, 9.80665, 1},  // standard gravity (CGPM 1901)
+    Unit{"g", Dimension::acceleration, standard_gravity, 1},
     Unit{"m/s", Dimension::velocity, 1, 1},
     Unit{"cm/s", Dimension::velocity, 1, 100},
     Unit{"mm/s", Dimension::velocity, 1, 1000},

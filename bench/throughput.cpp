@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "app/scenario.hpp"
+#include "mdem/constants.hpp"
 #include "solver/simulation.hpp"
 #include "structures/templates.hpp"
 
@@ -66,7 +67,7 @@ solver::Model lattice_model(long n) {
   model.assembly = structures::triangular_block(side, 2 * side, d, structures::BlockSupport::platens);
   model.assembly.thickness = 0.1;
   model.materials.assign(model.assembly.division_names.size(), concrete());
-  model.loads.gravity = 9.80665;
+  model.loads.gravity = standard_gravity;
   model.loads.supports.assign(model.assembly.support_names.size(), {});
   for (std::size_t k = 0; k < model.assembly.support_names.size(); ++k)
     if (model.assembly.support_names[k] == "platen_top")

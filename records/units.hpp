@@ -2,9 +2,11 @@
 #pragma once
 #include <string>
 
+#include "mdem/constants.hpp"
+
 namespace mdem::records {
 
-inline constexpr double standard_gravity = 9.80665;  // [m/s²], the "g" of record headers
+using mdem::standard_gravity;  // [m/s²], the "g" of record headers
 
 // Factor to m/s² for "g", "gal" (= cm/s²), "cm/s2", "m/s2", "mm/s2". Case and the
 // spellings "cm/s^2", "m/s/s", "cm/sec2" are tolerated; anything else is an InputError.

@@ -8,12 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "mdem/constants.hpp"
 #include "reports/spectrum.hpp"
 
 namespace mdem::reports {
 namespace {
 
-constexpr double g0 = 9.80665;  // m/s², standard gravity, for spectra in g
+constexpr double g0 = standard_gravity;  // m/s², for spectra in g
 
 // Colour map 0 indices used below; index 0 is the (white) background.
 enum Colour : PLINT { black = 1, red = 2, blue = 3, green = 4, orange = 5, purple = 6, light_grey = 7 };

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mdem/constants.hpp"
 #include "solver/assembly.hpp"
 #include "solver/material.hpp"
 
@@ -71,7 +72,7 @@ struct SupportMotion {
 };
 
 struct Loads {
-  double gravity = 9.80665;             // g [m/s²], along −z; 0 switches it off
+  double gravity = standard_gravity;    // g [m/s²], along −z; 0 switches it off
   double gravity_ramp = 0.0;            // time over which gravity rises linearly to g [s]
   GroundMotion ground;
   std::vector<SupportMotion> supports;  // per support group (index g−1); missing → fixed
