@@ -1,46 +1,14 @@
-// Physical quantities in input files ("33 GPa", "980 gal") → SI doubles; the only place units are converted.
+// The unit table app/ reads quantities through: records/units.hpp, the one table, under the
+// names app/ has always used (app::Dimension, app::parse_quantity, ...).
 #pragma once
-#include <stdexcept>
-#include <string>
-#include <string_view>
-#include <vector>
+#include "records/units.hpp"
 
 namespace mdem::app {
 
-enum class Dimension {
-  dimensionless,  // plain number; "%" and "‰" allowed
-  length,         // [m]
-  time,           // [s]
-  mass,           // [kg]
-  density,        // [kg/m³]
-  pressure,       // [Pa]
-  force,          // [N]
-  stiffness,      // [N/m]
-  acceleration,   // [m/s²]
-  velocity,       // [m/s]
-  frequency,      // [Hz]
-  angle,          // [rad]
-  area_density,   // [kg/m²]
-};
-
-// A value the user wrote is not a quantity of the expected dimension. The message is the
-// whole complaint without a location, e.g. `expected a length with a unit, e.g. `25 mm`, got "25"`;
-// the YAML reader puts file:line:column and the key in front of it.
-class UnitError : public std::runtime_error {
- public:
-  explicit UnitError(const std::string& what) : std::runtime_error(what) {}
-};
-
-// "a length", "a pressure", "a plain number".
-std::string_view dimension_name(Dimension d);
-
-// The unit spellings accepted for d, in the order docs/input-format.md lists them.
-std::vector<std::string_view> units_of(Dimension d);
-
-// Parses "<number>[ ]<unit>" and returns the value in SI units (angles in radians).
-// A dimensioned quantity needs its unit: "25" for a length is an error, as is a unit of
-// another dimension ("25 MPa" for a length). Units are case-sensitive, as in SI (mPa ≠ MPa);
-// "gal"/"Gal" are both accepted. Throws UnitError.
-double parse_quantity(const std::string& text, Dimension d);
+using records::Dimension;
+using records::dimension_name;
+using records::parse_quantity;
+using records::UnitError;
+using records::units_of;
 
 }  // namespace mdem::app
