@@ -259,15 +259,6 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   return ts;
 }
 
-solver::SampledMotion to_solver(const records::SampledMotion& m) {
-  solver::SampledMotion s;
-  s.dt = m.dt;
-  s.acc = m.acc;
-  s.vel = m.vel;
-  s.disp = m.disp;
-  return s;
-}
-
 Scenario read(const Node& root, const std::string& text) {
   root.allow_only({"name", "seed", "structure", "materials", "load", "duration", "time_step", "damping", "output",
                    "threads"});
@@ -379,7 +370,7 @@ Scenario read(const Node& root, const std::string& text) {
     // for support motion so the ground does not drift away.
     const double sample_dt = std::min(ts.dt, 1e-3);
     const bool baseline = g->has("baseline") ? (*g)["baseline"].boolean() : (*g)["kind"].text() == "record";
-    solver::SampledMotion motion = to_solver(records::prepare_support_motion(ts, sample_dt, baseline));
+    SampledMotion motion = records::prepare_support_motion(ts, sample_dt, baseline);
     loads.ground.apply = apply == "support" ? solver::MotionApply::support : solver::MotionApply::body;
     (direction == "x" ? loads.ground.x : loads.ground.z) = std::move(motion);
     if (apply == "support" && std::find(model.assembly.support_names.begin(), model.assembly.support_names.end(),

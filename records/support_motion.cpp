@@ -12,17 +12,6 @@ namespace mdem::records {
 
 constexpr double max_samples = 5e7;  // 3 arrays × 8 B × 5e7 = 1.2 GB
 
-GroundState SampledMotion::at(double t) const {
-  if (acc.empty() || t <= 0) return {};
-  const double end = end_time();
-  if (t >= end) return {0.0, vel.back(), disp.back() + vel.back() * (t - end)};
-  const auto k = std::min(acc.size() - 2, static_cast<std::size_t>(std::floor(t / dt)));
-  const double s = t - dt * double(k);
-  const double a0 = acc[k], slope = (acc[k + 1] - acc[k]) / dt;
-  return {a0 + slope * s, vel[k] + a0 * s + slope * s * s / 2,
-          disp[k] + vel[k] * s + a0 * s * s / 2 + slope * s * s * s / 6};
-}
-
 SampledMotion prepare_support_motion(const TimeSeries& acc, double dt, bool baseline_correct) {
   require_positive(dt, "support_motion.dt");
   if (acc.t0 < 0)

@@ -2,30 +2,16 @@
 #pragma once
 #include <vector>
 
+#include "mdem/sampled_motion.hpp"
 #include "records/time_series.hpp"
 
 namespace mdem::records {
 
-struct GroundState {
-  double acc = 0;   // [m/s²]
-  double vel = 0;   // [m/s]
-  double disp = 0;  // [m]
-};
-
-// Samples at t_k = k·dt from t = 0, the solver's clock; vel and disp are the exact
-// integrals of the piecewise-linear acc (see integrate()), starting from rest.
-struct SampledMotion {
-  double dt = 0;  // [s]
-  std::vector<double> acc, vel, disp;
-
-  // Between samples: acc linear, vel quadratic, disp cubic — the same piecewise-linear
-  // acceleration integrated exactly, so a solver stepping at another dt still sees
-  // a, v, d that agree. Before t = 0 the ground is at rest; after the end acc = 0,
-  // vel holds its last value and disp moves on with it (vel is 0 after baseline
-  // correction).
-  GroundState at(double t) const;
-  double end_time() const { return acc.empty() ? 0.0 : dt * double(acc.size() - 1); }
-};
+// The motion the solver is driven by (include/mdem/sampled_motion.hpp): samples at
+// t_k = k·dt from t = 0; vel and disp are the exact integrals of the piecewise-linear acc
+// (see integrate()), starting from rest; at() integrates exactly between samples too.
+using mdem::GroundState;
+using mdem::SampledMotion;
 
 // acc resampled (linear) onto k·dt covering [0, acc.end_time()], before acc.t0 zero;
 // then, if baseline_correct, baseline_corrected() with its defaults so the ground ends

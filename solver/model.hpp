@@ -5,56 +5,16 @@
 #include <vector>
 
 #include "mdem/constants.hpp"
+#include "mdem/sampled_motion.hpp"
 #include "solver/assembly.hpp"
 #include "solver/material.hpp"
 
 namespace mdem::solver {
 
-// A motion sampled at a fixed step: acceleration, velocity and displacement consistent
-// with each other (records/ integrates the piecewise-linear acceleration exactly and
-// baseline-corrects). Between samples a is linear, v quadratic and u cubic — the same exact
-// integrals — so supports driven by u(t) at any Δt feel the record's acceleration, not a jolt
-// at every sample (which linear interpolation of u would give: v piecewise constant).
-// After the end: a = 0, v and u hold their last values.
-struct SampledMotion {
-  double dt = 0.0;
-  std::vector<double> acc, vel, disp;
-  bool empty() const { return acc.empty(); }
-  double acc_at(double t) const {
-    const Interval i = interval(t);
-    if (!i.inside) return 0.0;
-    return acc[i.k] + i.slope * i.s;
-  }
-  double vel_at(double t) const {
-    const Interval i = interval(t);
-    if (!i.inside) return i.before ? 0.0 : vel.back();
-    return vel[i.k] + acc[i.k] * i.s + 0.5 * i.slope * i.s * i.s;
-  }
-  double disp_at(double t) const {
-    const Interval i = interval(t);
-    if (!i.inside) return i.before ? 0.0 : disp.back();
-    return disp[i.k] + vel[i.k] * i.s + 0.5 * acc[i.k] * i.s * i.s + i.slope * i.s * i.s * i.s / 6.0;
-  }
-
- private:
-  struct Interval {
-    bool inside = false, before = true;
-    std::size_t k = 0;
-    double s = 0.0, slope = 0.0;  // time since sample k [s], da/dt in the interval [m/s³]
-  };
-  Interval interval(double t) const {
-    Interval i;
-    if (acc.empty() || dt <= 0.0 || t < 0.0) return i;
-    i.before = false;
-    const auto k = static_cast<std::size_t>(t / dt);
-    if (k + 1 >= acc.size()) return i;
-    i.inside = true;
-    i.k = k;
-    i.s = t - static_cast<double>(k) * dt;
-    i.slope = (acc[k + 1] - acc[k]) / dt;
-    return i;
-  }
-};
+// A motion sampled at a fixed step, a, v, u consistent (include/mdem/sampled_motion.hpp;
+// records/ makes it). The solver reads acc_at, vel_at, disp_at: the exact integrals of the
+// piecewise-linear acceleration between samples.
+using mdem::SampledMotion;
 
 // Where a ground motion enters (paper §2(4)): prescribed motion of the `ground` supports,
 // or an inertial body force −m·a_g(t) on every free element (eq. 8–9).
