@@ -38,6 +38,7 @@ target_include_directories(mdem_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_compile_definitions(mdem_common INTERFACE MDEM_VERSION="${PROJECT_VERSION}"
   MDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_subdirectory(h5)
 add_subdirectory(solver)
 add_subdirectory(records)
 add_subdirectory(structures)

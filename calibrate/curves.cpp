@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "solver/h5_file.hpp"
+#include "h5/file.hpp"
 
 namespace mdem::calibrate {
 namespace {
@@ -75,7 +75,6 @@ void write_curves_csv(const std::string& path, const Calibration& c) {
 }
 
 void write_curves_h5(const std::string& path, const Calibration& c) {
-  namespace h5 = solver::h5;
   const std::string tmp = temporary_for(path);
   {
     h5::File f(tmp);

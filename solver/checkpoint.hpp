@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/h5_file.hpp"
+#include "h5/file.hpp"
 #include "solver/simulation.hpp"
 
 namespace mdem::solver {

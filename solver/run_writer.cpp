@@ -18,7 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "solver/h5_file.hpp"
+#include "h5/file.hpp"
 
 namespace mdem::solver {
 

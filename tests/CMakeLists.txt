@@ -19,17 +19,12 @@ function(mdem_folder_tests folder)
   add_dependencies(mdem_unit_tests ${target})
 endfunction()
 
-mdem_folder_tests(solver mdem_solver ${HDF5_C_LIBRARIES})
+mdem_folder_tests(solver mdem_solver mdem_h5)
 mdem_folder_tests(records mdem_records)
 mdem_folder_tests(structures mdem_structures mdem_solver)
 mdem_folder_tests(calibrate mdem_calibrate)
-mdem_folder_tests(reports mdem_reports ${HDF5_C_LIBRARIES})
+mdem_folder_tests(reports mdem_reports mdem_h5)
 mdem_folder_tests(app mdem_app)
-foreach(t mdem_tests_solver mdem_tests_reports)
-  if(TARGET ${t})
-    target_include_directories(${t} PRIVATE ${HDF5_C_INCLUDE_DIRS})
-  endif()
-endforeach()
 
 # Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
 # `slow_under_sanitizers`; the sanitized step of `make test` leaves them out

@@ -1,8 +1,6 @@
-// Writes small run.h5 files for the reports tests with the HDF5 C API, following
+// Writes small run.h5 files for the reports tests through h5/file.hpp, following
 // docs/output.md, so that reports/ is tested without the solver.
 #pragma once
-#include <hdf5.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -14,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "h5/file.hpp"
 
 namespace mdem::reports::test {
 
@@ -64,69 +64,19 @@ struct RunData {
 
 namespace detail {
 
-inline void check(herr_t rc, const std::string& what) {
-  if (rc < 0) throw std::runtime_error("test writer: " + what);
-}
-
-inline hid_t group(hid_t file, const char* name) {
-  if (H5Lexists(file, name, H5P_DEFAULT) > 0) return H5Gopen2(file, name, H5P_DEFAULT);
-  return H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-}
-
+// One dataset of the contract, unless the test asked to omit it; its top group made first.
 template <class T>
-void dataset(hid_t file, const RunData& r, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
-             const T* data, bool chunk_first = false) {
+void dataset(h5::File& f, const RunData& r, const std::string& name, const std::vector<T>& data,
+             std::vector<hsize_t> dims = {}) {
   if (r.omit.count(name)) return;
-  const std::string grp = name.substr(0, name.find('/', 1));
-  hid_t g = group(file, grp.c_str());
-  H5Gclose(g);
-  hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  hsize_t total = 1;
-  for (hsize_t d : dims) total *= d;
-  if (chunk_first && total > 0) {
-    std::vector<hsize_t> chunk = dims;
-    chunk[0] = 1;
-    H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
-    H5Pset_deflate(dcpl, 4);
-  }
-  hid_t d = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-  if (d < 0) throw std::runtime_error("test writer: cannot create " + name);
-  if (total > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
-  H5Dclose(d);
-  H5Pclose(dcpl);
-  H5Sclose(space);
+  f.group(name.substr(0, name.find('/', 1)));
+  f.write(name, data, std::move(dims));
 }
 
-inline void strings(hid_t file, const RunData& r, const std::string& name, const std::vector<std::string>& v) {
+inline void strings(h5::File& f, const RunData& r, const std::string& name, const std::vector<std::string>& v) {
   if (r.omit.count(name)) return;
-  hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  std::vector<const char*> p;
-  for (const std::string& s : v) p.push_back(s.c_str());
-  dataset(file, r, name, type, {v.size()}, p.data());
-  H5Tclose(type);
-}
-
-inline void attr_string(hid_t obj, const std::string& name, const std::string& v) {
-  hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const char* p = v.c_str();
-  check(H5Awrite(a, type, &p), "attr " + name);
-  H5Aclose(a);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
-template <class T>
-void attr_number(hid_t obj, const std::string& name, hid_t type, T v) {
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  check(H5Awrite(a, type, &v), "attr " + name);
-  H5Aclose(a);
-  H5Sclose(space);
+  f.group(name.substr(0, name.find('/', 1)));
+  f.write_strings(name, v);
 }
 
 template <class T>
@@ -138,62 +88,56 @@ std::vector<T> flatten(const std::vector<std::vector<T>>& rows) {
 
 }  // namespace detail
 
+// Through the one HDF5 layer (h5/file.hpp) the solver writes with, but without the solver.
 inline void write_run(const std::string& path, const RunData& r) {
   using namespace detail;
-  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("test writer: cannot create " + path);
+  h5::File f(path, h5::File::Mode::create);
   if (!r.omit.count("/meta")) {
-    hid_t m = group(f, "/meta");
-    for (const auto& [k, v] : r.meta_strings) attr_string(m, k, v);
-    for (const auto& [k, v] : r.meta_doubles) attr_number(m, k, H5T_NATIVE_DOUBLE, v);
-    for (const auto& [k, v] : r.meta_ints) attr_number(m, k, k == "complete" ? H5T_NATIVE_INT : H5T_NATIVE_INT64,
-                                                       k == "complete" ? static_cast<int>(v) : v);
-    H5Gclose(m);
+    f.group("/meta");
+    for (const auto& [k, v] : r.meta_strings) f.attr("/meta", k, v);
+    for (const auto& [k, v] : r.meta_doubles) f.attr("/meta", k, v);
+    for (const auto& [k, v] : r.meta_ints) f.attr("/meta", k, v);
   }
   const hsize_t N = r.radius.size(), M = r.bond_i.size(), F = r.frame_time.size();
   strings(f, r, "/divisions/name", r.divisions);
   if (!r.supports.empty()) strings(f, r, "/supports/name", r.supports);
-  dataset(f, r, "/particles/radius", H5T_NATIVE_DOUBLE, {r.radius.size()}, r.radius.data());
-  dataset(f, r, "/particles/mass", H5T_NATIVE_DOUBLE, {r.mass.size()}, r.mass.data());
-  dataset(f, r, "/particles/division", H5T_NATIVE_INT32, {r.division.size()}, r.division.data());
-  dataset(f, r, "/particles/support", H5T_NATIVE_INT32, {r.support.size()}, r.support.data());
-  dataset(f, r, "/particles/initial_position", H5T_NATIVE_DOUBLE, {r.initial_position.size() / 2, 2}, r.initial_position.data());
-  dataset(f, r, "/bonds/i", H5T_NATIVE_INT32, {r.bond_i.size()}, r.bond_i.data());
-  dataset(f, r, "/bonds/j", H5T_NATIVE_INT32, {r.bond_j.size()}, r.bond_j.data());
-  dataset(f, r, "/bonds/rest_length", H5T_NATIVE_DOUBLE, {r.rest_length.size()}, r.rest_length.data());
-  dataset(f, r, "/bonds/division", H5T_NATIVE_INT32, {r.bond_division.size()}, r.bond_division.data());
+  dataset(f, r, "/particles/radius", r.radius);
+  dataset(f, r, "/particles/mass", r.mass);
+  dataset(f, r, "/particles/division", r.division);
+  dataset(f, r, "/particles/support", r.support);
+  dataset(f, r, "/particles/initial_position", r.initial_position, {r.initial_position.size() / 2, 2});
+  dataset(f, r, "/bonds/i", r.bond_i);
+  dataset(f, r, "/bonds/j", r.bond_j);
+  dataset(f, r, "/bonds/rest_length", r.rest_length);
+  dataset(f, r, "/bonds/division", r.bond_division);
   std::vector<int32_t> conn;
   for (std::size_t b = 0; b < M; ++b) conn.insert(conn.end(), {r.bond_i[b], r.bond_j[b]});
-  dataset(f, r, "/bonds/connectivity", H5T_NATIVE_INT32, {M, 2}, conn.data());
+  dataset(f, r, "/bonds/connectivity", conn, {M, 2});
 
-  dataset(f, r, "/frames/time", H5T_NATIVE_DOUBLE, {r.frame_time.size()}, r.frame_time.data());
-  const auto pos = flatten(r.position), vel = flatten(r.velocity), bf = flatten(r.bond_force);
-  const auto bs = flatten(r.bond_state);
-  dataset(f, r, "/frames/position", H5T_NATIVE_DOUBLE, {r.position.size(), N, 2}, pos.data(), true);
-  if (!r.velocity.empty()) dataset(f, r, "/frames/velocity", H5T_NATIVE_DOUBLE, {r.velocity.size(), N, 2}, vel.data(), true);
-  std::vector<double> rot(F * N, 0.0);
-  dataset(f, r, "/frames/rotation", H5T_NATIVE_DOUBLE, {F, N}, rot.data(), true);
-  dataset(f, r, "/frames/bond_state", H5T_NATIVE_UINT8, {r.bond_state.size(), M}, bs.data(), true);
-  if (!r.bond_force.empty())
-    dataset(f, r, "/frames/bond_normal_force", H5T_NATIVE_DOUBLE, {r.bond_force.size(), M}, bf.data(), true);
+  dataset(f, r, "/frames/time", r.frame_time);
+  dataset(f, r, "/frames/position", flatten(r.position), {r.position.size(), N, 2});
+  if (!r.velocity.empty()) dataset(f, r, "/frames/velocity", flatten(r.velocity), {r.velocity.size(), N, 2});
+  dataset(f, r, "/frames/rotation", std::vector<double>(F * N, 0.0), {F, N});
+  dataset(f, r, "/frames/bond_state", flatten(r.bond_state), {r.bond_state.size(), M});
+  if (!r.bond_force.empty()) dataset(f, r, "/frames/bond_normal_force", flatten(r.bond_force), {r.bond_force.size(), M});
   if (!r.contact_offset.empty()) {
-    dataset(f, r, "/frames/contact_offset", H5T_NATIVE_INT64, {r.contact_offset.size()}, r.contact_offset.data());
-    dataset(f, r, "/frames/contact_i", H5T_NATIVE_INT32, {r.contact_i.size()}, r.contact_i.data());
-    dataset(f, r, "/frames/contact_j", H5T_NATIVE_INT32, {r.contact_j.size()}, r.contact_j.data());
-    dataset(f, r, "/frames/contact_normal_force", H5T_NATIVE_DOUBLE, {r.contact_force.size()}, r.contact_force.data());
+    dataset(f, r, "/frames/contact_offset", r.contact_offset);
+    dataset(f, r, "/frames/contact_i", r.contact_i);
+    dataset(f, r, "/frames/contact_j", r.contact_j);
+    dataset(f, r, "/frames/contact_normal_force", r.contact_force);
   }
 
   if (!r.series_time.empty() || !r.series.empty()) {
-    dataset(f, r, "/series/time", H5T_NATIVE_DOUBLE, {r.series_time.size()}, r.series_time.data());
-    for (const auto& [k, v] : r.series) dataset(f, r, "/series/" + k, H5T_NATIVE_DOUBLE, {v.size()}, v.data());
-    for (const auto& [k, v] : r.int_series) dataset(f, r, "/series/" + k, H5T_NATIVE_INT64, {v.size()}, v.data());
+    dataset(f, r, "/series/time", r.series_time);
+    for (const auto& [k, v] : r.series) dataset(f, r, "/series/" + k, v);
+    for (const auto& [k, v] : r.int_series) dataset(f, r, "/series/" + k, v);
   }
-  dataset(f, r, "/cracks/time", H5T_NATIVE_DOUBLE, {r.crack_time.size()}, r.crack_time.data());
-  dataset(f, r, "/cracks/bond", H5T_NATIVE_INT32, {r.crack_bond.size()}, r.crack_bond.data());
-  dataset(f, r, "/cracks/cause", H5T_NATIVE_UINT8, {r.crack_cause.size()}, r.crack_cause.data());
-  dataset(f, r, "/cracks/x", H5T_NATIVE_DOUBLE, {r.crack_x.size()}, r.crack_x.data());
-  dataset(f, r, "/cracks/z", H5T_NATIVE_DOUBLE, {r.crack_z.size()}, r.crack_z.data());
-  H5Fclose(f);
+  dataset(f, r, "/cracks/time", r.crack_time);
+  dataset(f, r, "/cracks/bond", r.crack_bond);
+  dataset(f, r, "/cracks/cause", r.crack_cause);
+  dataset(f, r, "/cracks/x", r.crack_x);
+  dataset(f, r, "/cracks/z", r.crack_z);
+  f.close();
 }
 
 // Three equal discs in a triangle (0 and 1 on the base, 2 on top), bonds 0–1, 0–2, 1–2.

@@ -1,17 +1,16 @@
-// RAII helpers over the HDF5 C API (see h5_file.hpp).
-#include "solver/h5_file.hpp"
+// RAII helpers over the HDF5 C API (see file.hpp).
+#include "h5/file.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
-namespace mdem::solver::h5 {
+namespace mdem::h5 {
 namespace {
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (status < 0) throw Error("HDF5: cannot " + what);
 }
 hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (id < 0) throw Error("HDF5: cannot " + what);
   return id;
 }
 
@@ -64,6 +63,23 @@ hid_t utf8_string_type() {
   return type;
 }
 
+// A memory string type for reading strings stored as `stored`: the same character set
+// (HDF5 does not convert between ASCII and UTF-8), variable or of `size` bytes.
+hid_t memory_string_type(hid_t stored, size_t size) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, size);
+  H5Tset_cset(type, H5Tget_cset(stored));
+  return type;
+}
+
+// A fixed-length string as stored: up to its first NUL, trailing spaces dropped (space padding).
+std::string fixed_string(const char* p, size_t size) {
+  std::string s(p, size);
+  s.erase(std::min(s.find('\0'), s.size()));
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
 }  // namespace
 
 void init() {
@@ -73,6 +89,11 @@ void init() {
     return true;
   }();
   (void)once;
+}
+
+bool is_hdf5(const std::string& path) {
+  init();
+  return H5Fis_hdf5(path.c_str()) > 0;
 }
 
 File::File(const std::string& path, Mode mode) { open(path, mode); }
@@ -87,10 +108,10 @@ void File::open(const std::string& path, Mode mode) {
   path_ = path;
   if (mode == Mode::create) {
     id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id_ < 0) throw std::runtime_error("cannot create " + path + " (is the folder writable?)");
+    if (id_ < 0) throw Error("cannot create " + path + " (is the folder writable?)");
   } else {
     id_ = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
-    if (id_ < 0) throw std::runtime_error("cannot open " + path + " as HDF5 (damaged, truncated or in use?)");
+    if (id_ < 0) throw Error("cannot open " + path + " as HDF5 (damaged, truncated or in use?)");
   }
 }
 
@@ -138,16 +159,19 @@ std::optional<std::string> File::attr_string(const std::string& object, const st
   const hid_t type = H5Aget_type(a);
   if (H5Tget_class(type) == H5T_STRING) {
     if (H5Tis_variable_str(type) > 0) {
-      const hid_t mem = utf8_string_type();
+      const hid_t mem = memory_string_type(type, H5T_VARIABLE);
       char* p = nullptr;
-      if (H5Aread(a, mem, &p) >= 0 && p) {
-        out = std::string(p);
-        H5free_memory(p);
+      if (H5Aread(a, mem, &p) >= 0) {
+        out = std::string(p ? p : "");
+        if (p) H5free_memory(p);
       }
       H5Tclose(mem);
     } else {
-      std::string s(H5Tget_size(type), '\0');
-      if (H5Aread(a, type, s.data()) >= 0) out = s.substr(0, s.find('\0'));
+      const size_t size = H5Tget_size(type);
+      const hid_t mem = memory_string_type(type, size);
+      std::string s(size, '\0');
+      if (H5Aread(a, mem, s.data()) >= 0) out = fixed_string(s.data(), size);
+      H5Tclose(mem);
     }
   }
   H5Tclose(type);
@@ -178,7 +202,7 @@ void File::remove(const std::string& path) {
 }
 
 std::vector<hsize_t> File::dims(const std::string& path) const {
-  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  if (!exists(path)) throw Error("HDF5: missing dataset " + path);
   const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
   const hid_t sp = H5Dget_space(ds);
   const int rank = H5Sget_simple_extent_ndims(sp);
@@ -186,7 +210,7 @@ std::vector<hsize_t> File::dims(const std::string& path) const {
   if (rank > 0) H5Sget_simple_extent_dims(sp, d.data(), nullptr);
   H5Sclose(sp);
   H5Dclose(ds);
-  if (rank < 0) throw std::runtime_error("HDF5: cannot read the shape of " + path);
+  if (rank < 0) throw Error("HDF5: cannot read the shape of " + path);
   return d;
 }
 
@@ -212,7 +236,7 @@ void File::write(const std::string& path, const std::vector<T>& data, std::vecto
 
 template <typename T>
 std::vector<T> File::read(const std::string& path) const {
-  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  if (!exists(path)) throw Error("HDF5: missing dataset " + path);
   const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
   const hid_t sp = H5Dget_space(ds);
   const hssize_t n = H5Sget_simple_extent_npoints(sp);
@@ -221,13 +245,59 @@ std::vector<T> File::read(const std::string& path) const {
   if (n > 0) st = H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
   H5Sclose(sp);
   H5Dclose(ds);
+  check(st, "read " + path + " as a number array");
+  return out;
+}
+
+template <typename T>
+std::vector<T> File::read_block(const std::string& path, const std::vector<hsize_t>& start,
+                                const std::vector<hsize_t>& count) const {
+  if (!exists(path)) throw Error("HDF5: missing dataset " + path);
+  hsize_t n = 1;
+  for (hsize_t c : count) n *= c;
+  std::vector<T> out(static_cast<std::size_t>(n));
+  if (n == 0) return out;
+  const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t fspace = H5Dget_space(ds);
+  herr_t st = static_cast<int>(count.size()) == H5Sget_simple_extent_ndims(fspace) && start.size() == count.size()
+                  ? H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr)
+                  : -1;
+  if (st >= 0 && H5Sselect_valid(fspace) <= 0) st = -1;
+  if (st >= 0) {
+    const hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+    st = H5Dread(ds, native_type<T>(), mspace, fspace, H5P_DEFAULT, out.data());
+    H5Sclose(mspace);
+  }
+  H5Sclose(fspace);
+  H5Dclose(ds);
+  check(st, "read a block of " + path);
+  return out;
+}
+
+std::vector<unsigned char> File::read_raw(const std::string& path) const {
+  if (!exists(path)) throw Error("HDF5: missing dataset " + path);
+  const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t type = H5Dget_type(ds);
+  const hid_t sp = H5Dget_space(ds);
+  std::vector<unsigned char> out;
+  herr_t st = 0;
+  const hssize_t n = H5Sget_simple_extent_npoints(sp);
+  if (H5Tis_variable_str(type) <= 0 && n > 0) {
+    out.resize(static_cast<std::size_t>(n) * H5Tget_size(type));
+    st = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  }
+  H5Sclose(sp);
+  H5Tclose(type);
+  H5Dclose(ds);
   check(st, "read " + path);
   return out;
 }
 
 #define MDEM_H5_INSTANTIATE(T)                                                                          \
   template void File::write<T>(const std::string&, const std::vector<T>&, std::vector<hsize_t>, bool); \
-  template std::vector<T> File::read<T>(const std::string&) const;
+  template std::vector<T> File::read<T>(const std::string&) const;                                     \
+  template std::vector<T> File::read_block<T>(const std::string&, const std::vector<hsize_t>&,         \
+                                              const std::vector<hsize_t>&) const;
 MDEM_H5_INSTANTIATE(double)
 MDEM_H5_INSTANTIATE(float)
 MDEM_H5_INSTANTIATE(int32_t)
@@ -252,20 +322,28 @@ void File::write_strings(const std::string& path, const std::vector<std::string>
 }
 
 std::vector<std::string> File::read_strings(const std::string& path) const {
-  if (!exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  if (!exists(path)) throw Error("HDF5: missing dataset " + path);
   const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);
   const hid_t ftype = H5Dget_type(ds);
   const hid_t sp = H5Dget_space(ds);
   const hssize_t n = H5Sget_simple_extent_npoints(sp);
   std::vector<std::string> out;
-  herr_t st = n >= 0 && H5Tget_class(ftype) == H5T_STRING && H5Tis_variable_str(ftype) > 0 ? 0 : -1;
-  if (st >= 0 && n > 0) {
-    const hid_t mem = utf8_string_type();
+  herr_t st = n >= 0 && H5Tget_class(ftype) == H5T_STRING ? 0 : -1;
+  if (st >= 0 && n > 0 && H5Tis_variable_str(ftype) > 0) {
+    const hid_t mem = memory_string_type(ftype, H5T_VARIABLE);
     std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
     st = H5Dread(ds, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
     if (st >= 0)
       for (char* p : ptrs) out.emplace_back(p ? p : "");
     if (st >= 0) H5Dvlen_reclaim(mem, sp, H5P_DEFAULT, ptrs.data());
+    H5Tclose(mem);
+  } else if (st >= 0 && n > 0) {
+    const size_t size = H5Tget_size(ftype);
+    const hid_t mem = memory_string_type(ftype, size);
+    std::vector<char> buf(static_cast<std::size_t>(n) * size, '\0');
+    st = H5Dread(ds, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+    if (st >= 0)
+      for (hssize_t k = 0; k < n; ++k) out.push_back(fixed_string(buf.data() + std::size_t(k) * size, size));
     H5Tclose(mem);
   }
   H5Sclose(sp);
@@ -319,14 +397,14 @@ template Appendable Appendable::create<uint8_t>(File&, const std::string&, std::
 Appendable Appendable::open(File& f, const std::string& path) {
   Appendable a;
   a.path_ = path;
-  if (!f.exists(path)) throw std::runtime_error("HDF5: missing dataset " + path);
+  if (!f.exists(path)) throw Error("HDF5: missing dataset " + path);
   a.dset_ = checked(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), "open " + path);
   const hid_t sp = H5Dget_space(a.dset_);
   const int rank = H5Sget_simple_extent_ndims(sp);
   std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0))), maxdims(dims.size());
   if (rank > 0) H5Sget_simple_extent_dims(sp, dims.data(), maxdims.data());
   H5Sclose(sp);
-  if (rank < 1 || maxdims[0] != H5S_UNLIMITED) throw std::runtime_error("HDF5: " + path + " is not extendible");
+  if (rank < 1 || maxdims[0] != H5S_UNLIMITED) throw Error("HDF5: " + path + " is not extendible");
   a.rows_ = dims[0];
   a.row_.assign(dims.begin() + 1, dims.end());
   return a;
@@ -383,11 +461,11 @@ template void Appendable::append<int64_t>(const int64_t*, hsize_t);
 template void Appendable::append<uint8_t>(const uint8_t*, hsize_t);
 
 void Appendable::truncate(hsize_t rows) {
-  if (rows > rows_) throw std::runtime_error("HDF5: " + path_ + " has fewer rows than the checkpoint says");
+  if (rows > rows_) throw Error("HDF5: " + path_ + " has fewer rows than the checkpoint says");
   std::vector<hsize_t> dims{rows};
   dims.insert(dims.end(), row_.begin(), row_.end());
   check(H5Dset_extent(dset_, dims.data()), "cut back " + path_);
   rows_ = rows;
 }
 
-}  // namespace mdem::solver::h5
+}  // namespace mdem::h5

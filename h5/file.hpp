@@ -1,15 +1,24 @@
-// Thin RAII layer over the HDF5 C API: what the run writer and checkpoints need (extendible,
-// chunked, compressed datasets appended row by row and cut back on resume; attributes; string
-// arrays; whole-dataset reads). Every failure is a std::runtime_error naming the object.
+// The one HDF5 layer (library mdem_h5): a thin RAII wrapper over the HDF5 C API for the run
+// writer and checkpoints (extendible, chunked, compressed datasets appended row by row and
+// cut back on resume), the calibration curves, reports' RunFile (whole and block reads,
+// attributes read leniently) and the tests' own small files. Every failure is an h5::Error
+// naming the object; callers that face a user (reports) put the file name in front.
 #pragma once
 #include <hdf5.h>
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace mdem::solver::h5 {
+namespace mdem::h5 {
+
+// "cannot read /frames/position", "missing dataset /cracks/x": what failed, on which object.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
 
 template <typename T> hid_t native_type();
 template <> inline hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
@@ -24,11 +33,14 @@ template <> inline hid_t native_type<uint16_t>() { return H5T_NATIVE_UINT16; }
 // full); our files are always closed, or deliberately abandoned, before exit.
 void init();
 
+// True when path is a readable HDF5 file (signature check only; nothing is opened for long).
+bool is_hdf5(const std::string& path);
+
 class File {
  public:
   enum class Mode { create, read, write };  // create truncates; write opens an existing file
   File() = default;
-  explicit File(const std::string& path, Mode mode = Mode::create);  // throws std::runtime_error
+  explicit File(const std::string& path, Mode mode = Mode::create);  // throws Error
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
@@ -63,7 +75,15 @@ class File {
   // Whole dataset, converted to T; throws when missing or unreadable.
   template <typename T>
   std::vector<T> read(const std::string& path) const;
+  // The block start..start+count (one entry per axis) of a dataset, converted to T.
+  template <typename T>
+  std::vector<T> read_block(const std::string& path, const std::vector<hsize_t>& start,
+                            const std::vector<hsize_t>& count) const;
+  // Variable- or fixed-length strings (fixed ones lose their trailing NULs and spaces).
   std::vector<std::string> read_strings(const std::string& path) const;
+  // The stored bytes of a fixed-size dataset in its own type, for byte-for-byte comparisons;
+  // empty for variable-length strings.
+  std::vector<unsigned char> read_raw(const std::string& path) const;
 
  private:
   hid_t id_ = -1;
@@ -102,4 +122,4 @@ class Appendable {
   hsize_t rows_ = 0;
 };
 
-}  // namespace mdem::solver::h5
+}  // namespace mdem::h5
