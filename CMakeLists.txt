@@ -31,9 +31,12 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
-# Headers shared by every library (vocabulary types only: no code that links).
+# Headers shared by every library (include/mdem/: vocabulary types and header-only helpers;
+# mdem/hash.hpp is a thin class over libxxhash, hence the link).
 add_library(mdem_common INTERFACE)
+target_link_libraries(mdem_common INTERFACE PkgConfig::XXHASH)
 target_include_directories(mdem_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mdem_common INTERFACE MDEM_VERSION="${PROJECT_VERSION}"
   MDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // The calibration journal (see journal.hpp). File layout: an 8-byte magic, then records of
-// [u64 payload size][u64 key][payload][u64 FNV-1a of key and payload]; the payload is the
+// [u64 payload size][u64 key][payload][u64 XXH3-64 of key and payload]; the payload is the
 // LabResult field by field (little-endian host layout: the journal is a scratch file of one
 // machine, deleted once the calibration finishes).
 #include "calibrate/journal.hpp"
@@ -9,15 +9,14 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/fnv1a.hpp"
+#include "mdem/hash.hpp"
 
 namespace mdem::calibrate {
 
 namespace {
 
-constexpr char kMagic[8] = {'M', 'D', 'E', 'M', 'J', 'R', 'N', '1'};
-
-using Fnv = solver::Fnv1a;
+// The last byte is the format: '1' FNV-1a checksums, '2' XXH3-64 checksums and keys.
+constexpr char kMagic[8] = {'M', 'D', 'E', 'M', 'J', 'R', 'N', '2'};
 
 class Writer {
  public:
@@ -87,10 +86,10 @@ void fields(IO& io, R& r) {
 }
 
 uint64_t record_checksum(uint64_t key, const char* payload, std::size_t n) {
-  Fnv h;
+  Hasher h;
   h.value(key);
   h.bytes(payload, n);
-  return h.h;
+  return h.digest();
 }
 
 }  // namespace
@@ -104,6 +103,11 @@ LabJournal::LabJournal(std::string path) : path_(std::move(path)) {
   }
   std::size_t good = 0;  // bytes of whole, verified records (with the magic)
   if (!data.empty()) {
+    if (data.size() >= sizeof kMagic && std::memcmp(data.data(), kMagic, sizeof kMagic - 1) == 0 &&
+        data[sizeof kMagic - 1] != kMagic[sizeof kMagic - 1])
+      throw std::runtime_error(path_ + ": calibration journal of format " + std::string(1, data[sizeof kMagic - 1]) +
+                               ", this mdem reads format " + std::string(1, kMagic[sizeof kMagic - 1]) +
+                               " (written by another version of mdem: remove it to start afresh)");
     if (data.size() < sizeof kMagic || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0)
       throw std::runtime_error(path_ + ": not a calibration journal (remove it to start afresh)");
     good = sizeof kMagic;
@@ -140,7 +144,7 @@ LabJournal::~LabJournal() {
 }
 
 uint64_t LabJournal::key(const LabSpecimen& s, const solver::Material& m, LabTestKind kind, const LabSettings& ls) {
-  Fnv h;
+  Hasher h;
   const solver::Assembly& a = s.assembly;
   h.value(a.thickness); h.array(a.x); h.array(a.z); h.array(a.radius); h.array(a.division); h.array(a.support);
   h.value(s.width); h.value(s.height);
@@ -150,7 +154,7 @@ uint64_t LabJournal::key(const LabSpecimen& s, const solver::Material& m, LabTes
   h.value(kind);
   for (double v : {ls.strain_rate, ls.sample_strain, ls.max_strain, ls.stop_fraction, ls.stop_strain, ls.dashpot_ratio})
     h.value(v);
-  return h.h;  // ls.threads is left out: results do not depend on it
+  return h.digest();  // ls.threads is left out: results do not depend on it
 }
 
 std::optional<LabResult> LabJournal::recall(uint64_t key) const {

@@ -6,7 +6,7 @@
 // watchdog accounts. What setup() derives from the model (masses, pair table, bonds, Δt,
 // reference discs, bounds) is rebuilt from the scenario and checked against a fingerprint
 // instead of being stored, so a checkpoint costs ~92 bytes per disc + ~9 per bond + ~14 per
-// Verlet pair. A FNV-1a checksum over all of it turns any damage into a clear refusal.
+// Verlet pair. An XXH3 checksum over all of it turns any damage into a clear refusal.
 #include "solver/checkpoint.hpp"
 
 #include <cstring>
@@ -17,7 +17,7 @@
 #include <type_traits>
 
 #include "mdem/input_error.hpp"
-#include "solver/fnv1a.hpp"
+#include "mdem/hash.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/run.hpp"
 #include "solver/simulation_impl.hpp"
@@ -31,11 +31,13 @@ struct CheckpointAccess {
 
 namespace {
 
-constexpr int64_t kFormat = 3;  // 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results
+// 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results;
+// 4: the checksum is XXH3-64 (was FNV-1a).
+constexpr int64_t kFormat = 4;
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 
-using Hasher = Fnv1a;
+using mdem::Hasher;
 
 template <typename To, typename From>
 std::vector<To> flatten(const std::vector<From>& v) {
@@ -103,7 +105,7 @@ uint64_t checksum(Scalars& s, Arrays& a, const std::vector<std::string>& row_nam
   s.visit([&](const char* name, auto& v) { h.text(name); h.value(v); });
   a.visit([&](const char* name, auto& v) { h.text(name); h.array(v); });
   for (const auto& n : row_names) h.text(n);
-  return h.h;
+  return h.digest();
 }
 
 struct Loaded {
@@ -119,7 +121,7 @@ Loaded load(const h5::File& f) {
   if (!format) throw std::runtime_error("damaged checkpoint: no format attribute");
   if (*format != kFormat)
     throw std::runtime_error("checkpoint format " + std::to_string(*format) + " (this mdem reads format " +
-                             std::to_string(kFormat) + ")");
+                             std::to_string(kFormat) + ": written by another version of mdem; run again from the start)");
   L.s.visit([&](const char* name, auto& v) {
     using T = std::decay_t<decltype(v)>;
     std::optional<T> got;
@@ -183,7 +185,7 @@ CheckpointInfo info_of(const Loaded& L) {
   return info;
 }
 
-// FNV-1a over the model, field by field (no padding bytes).
+// XXH3 over the model, field by field (no padding bytes).
 struct ModelHasher : Hasher {
   void motion(const SampledMotion& m) { value(m.dt); array(m.acc); array(m.vel); array(m.disp); }
 };
@@ -211,7 +213,7 @@ uint64_t model_fingerprint(const Model& model) {
   for (double v : {s.dt, s.dt_safety, s.dt_factor, s.damping_ratio, s.damping_frequency, s.skin, s.bounds_margin})
     h.value(v);
   h.value(s.seed);
-  return h.h;
+  return h.digest();
 }
 
 void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, const std::vector<std::string>& row_names,
