@@ -66,3 +66,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.txt "${names_lines}
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.cmake
   "set_tests_properties(${MDEM_SLOW_UNDER_SANITIZERS} PROPERTIES LABELS slow_under_sanitizers)\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/slow_under_sanitizers.cmake)
+
+# Libraries include only each other's public headers (the list is in the script and in
+# docs/architecture.md); a plain script, no build needed.
+add_test(NAME IncludeRules.LibrariesUseOnlyPublicHeadersOfOthers
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/include_rules.sh ${PROJECT_SOURCE_DIR})
