@@ -196,6 +196,28 @@ bool File::exists(const std::string& path) const {
   }
 }
 
+std::vector<std::string> File::members(const std::string& group) const {
+  std::vector<std::string> out;
+  if (!exists(group)) return out;
+  const hid_t g = checked(H5Gopen2(id_, group.c_str(), H5P_DEFAULT), "open group " + group);
+  H5G_info_t info{};
+  herr_t st = H5Gget_info(g, &info);
+  for (hsize_t k = 0; st >= 0 && k < info.nlinks; ++k) {
+    const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (n < 0) {
+      st = -1;
+      break;
+    }
+    std::string name(static_cast<std::size_t>(n) + 1, '\0');
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(n));
+    out.push_back(std::move(name));
+  }
+  H5Gclose(g);
+  check(st, "list " + group);
+  return out;
+}
+
 void File::remove(const std::string& path) {
   if (!exists(path)) return;
   check(H5Ldelete(id_, path.c_str(), H5P_DEFAULT), "remove " + path);

@@ -61,6 +61,8 @@ class File {
   std::optional<double> attr_double(const std::string& object, const std::string& name) const;
   std::optional<int64_t> attr_int(const std::string& object, const std::string& name) const;
 
+  // Names of the links in a group, in name order; empty when the group is absent.
+  std::vector<std::string> members(const std::string& group) const;
   // True when every component of the path exists ("/a/b" checks "/a", then "/a/b").
   bool exists(const std::string& path) const;
   // Unlinks an object (its space is not reclaimed inside the file).

@@ -3,13 +3,12 @@
 // measured properties. Reads the file only; never the solver.
 #include "reports/calibration_report.hpp"
 
-#include <hdf5.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "h5/file.hpp"
 #include "mdem/input_error.hpp"
 #include "reports/json.hpp"
 #include "reports/plots.hpp"
@@ -19,47 +18,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Silence {  // HDF5 prints its own error stack unless told not to
-  H5E_auto2_t fn = nullptr;
-  void* data = nullptr;
-  Silence() { H5Eget_auto2(H5E_DEFAULT, &fn, &data); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-  ~Silence() { H5Eset_auto2(H5E_DEFAULT, fn, data); }
-};
-
-double attr(hid_t file, const char* object, const char* name) {
-  double v = 0.0;
-  if (H5Aexists_by_name(file, object, name, H5P_DEFAULT) <= 0) return v;
-  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
-  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  return v;
+// An attribute as a number; 0 when absent (the table then shows 0 rather than failing).
+double attr(const h5::File& f, const std::string& object, const char* name) {
+  return f.attr_double(object, name).value_or(0.0);
 }
 
-std::vector<double> read(hid_t file, const std::string& path, const std::string& name) {
-  const hid_t ds = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  if (ds < 0) throw InputError(name + ": missing dataset " + path);
-  const hid_t sp = H5Dget_space(ds);
-  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp)));
-  const herr_t st = v.empty() ? 0 : H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(sp);
-  H5Dclose(ds);
-  if (st < 0) throw InputError(name + ": cannot read " + path);
-  return v;
-}
-
-std::vector<std::string> seeds_of(hid_t file, const std::string& group) {
-  std::vector<std::string> out;
-  if (H5Lexists(file, group.c_str(), H5P_DEFAULT) <= 0) return out;
-  const hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
-  H5G_info_t info{};
-  H5Gget_info(g, &info);
-  for (hsize_t k = 0; k < info.nlinks; ++k) {
-    char buf[256] = {0};
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
-    out.emplace_back(buf);
+std::vector<double> read(const h5::File& f, const std::string& path, const std::string& name) {
+  if (!f.exists(path)) throw InputError(name + ": missing dataset " + path);
+  try {
+    return f.read<double>(path);
+  } catch (const h5::Error&) {
+    throw InputError(name + ": cannot read " + path);
   }
-  H5Gclose(g);
-  return out;
 }
 
 std::string html_escape(const std::string& s) {
@@ -71,19 +41,23 @@ std::string html_escape(const std::string& s) {
 }  // namespace
 
 bool is_calibration_file(const std::string& path) {
-  Silence quiet;
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return false;
-  const bool yes = H5Lexists(f, "/tests", H5P_DEFAULT) > 0 && H5Lexists(f, "/target", H5P_DEFAULT) > 0 &&
-                   H5Lexists(f, "/frames", H5P_DEFAULT) <= 0;
-  H5Fclose(f);
-  return yes;
+  if (!h5::is_hdf5(path)) return false;
+  try {
+    const h5::File f(path, h5::File::Mode::read);
+    return f.exists("/tests") && f.exists("/target") && !f.exists("/frames");
+  } catch (const h5::Error&) {
+    return false;
+  }
 }
 
 void generate_calibration_report(const std::string& path, const std::string& outdir) {
-  Silence quiet;
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw InputError(path + ": not an HDF5 file");
+  h5::File f;
+  try {
+    if (!h5::is_hdf5(path)) throw h5::Error("not HDF5");
+    f.open(path, h5::File::Mode::read);
+  } catch (const h5::Error&) {
+    throw InputError(path + ": not an HDF5 file");
+  }
   const fs::path out(outdir);
   fs::create_directories(out / "figures");
   const char* props[] = {"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength"};
@@ -93,7 +67,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
   j.key("file").value(path);
   for (const char* block : {"target", "measured"}) {
     j.key(block).begin_object();
-    for (const char* p : props) j.key(p).value(attr(f, (std::string("/") + block).c_str(), p));
+    for (const char* p : props) j.key(p).value(attr(f, std::string("/") + block, p));
     j.end_object();
   }
   std::ostringstream rows;
@@ -110,7 +84,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
   const char* colours_note = "one line per packing seed; the black level is the target strength";
   for (const char* test : {"compression", "tension"}) {
     const std::string group = std::string("/tests/") + test;
-    const auto seeds = seeds_of(f, group);
+    const auto seeds = f.members(group);
     if (seeds.empty()) continue;
     std::vector<LineSeries> lines;
     double xmax = 0.0;
@@ -125,7 +99,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
       for (double& y : l.y) y *= 1e-6;
       l.label = s;
       l.colour = colour++ > 6 ? 2 : colour - 1;
-      j.value(attr(f, base.c_str(), "peak_stress"));
+      j.value(attr(f, base, "peak_stress"));
       lines.push_back(std::move(l));
     }
     j.end_array();
@@ -138,7 +112,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
   }
   j.end_object();
   j.end_object();
-  H5Fclose(f);
+  f.close();
 
   std::ofstream(out / "summary.json") << j.str() << "\n";
   std::ofstream html(out / "report.html");
