@@ -5,4 +5,4 @@ pkg_check_modules(PLPLOTCXX REQUIRED IMPORTED_TARGET plplot-c++)
 file(GLOB MDEM_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(mdem_reports STATIC ${MDEM_REPORTS_SOURCES})
 target_link_libraries(mdem_reports PUBLIC mdem_common PkgConfig::CAIRO
-  PRIVATE mdem_records mdem_h5 PkgConfig::PLPLOT PkgConfig::PLPLOTCXX)
+  PRIVATE mdem_records mdem_h5 nlohmann_json::nlohmann_json PkgConfig::PLPLOT PkgConfig::PLPLOTCXX)

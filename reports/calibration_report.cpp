@@ -61,14 +61,10 @@ void generate_calibration_report(const std::string& path, const std::string& out
   const fs::path out(outdir);
   fs::create_directories(out / "figures");
   const char* props[] = {"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength"};
-  JsonWriter j;
-  j.begin_object();
-  j.key("schema").value("mdem-calibration-summary/1");
-  j.key("file").value(path);
+  Json j = {{"schema", "mdem-calibration-summary/1"}, {"file", path}};
   for (const char* block : {"target", "measured"}) {
-    j.key(block).begin_object();
-    for (const char* p : props) j.key(p).value(attr(f, std::string("/") + block, p));
-    j.end_object();
+    Json& b = j[block] = Json::object();
+    for (const char* p : props) b[p] = attr(f, std::string("/") + block, p);
   }
   std::ostringstream rows;
   const char* units[] = {"GPa", "", "MPa", "MPa"};
@@ -80,7 +76,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
          << " ± " << attr(f, "/measured", sd.c_str()) * scale[k] << "</td></tr>\n";
   }
   std::ostringstream figures;
-  j.key("tests").begin_object();
+  Json& tests = j["tests"] = Json::object();
   const char* colours_note = "one line per packing seed; the black level is the target strength";
   for (const char* test : {"compression", "tension"}) {
     const std::string group = std::string("/tests/") + test;
@@ -88,7 +84,7 @@ void generate_calibration_report(const std::string& path, const std::string& out
     if (seeds.empty()) continue;
     std::vector<LineSeries> lines;
     double xmax = 0.0;
-    j.key(test).begin_array();
+    Json& peaks = tests[test] = Json::array();
     int colour = 2;
     for (const auto& s : seeds) {
       const std::string base = group + "/" + s;
@@ -99,10 +95,9 @@ void generate_calibration_report(const std::string& path, const std::string& out
       for (double& y : l.y) y *= 1e-6;
       l.label = s;
       l.colour = colour++ > 6 ? 2 : colour - 1;
-      j.value(attr(f, base, "peak_stress"));
+      peaks.push_back(attr(f, base, "peak_stress"));
       lines.push_back(std::move(l));
     }
-    j.end_array();
     const double target = attr(f, "/target", std::string(test) == "compression" ? "compressive_strength" : "tensile_strength");
     if (target > 0) lines.push_back({{0.0, xmax}, {target * 1e-6, target * 1e-6}, "target", 1});
     const PlotResult r = plot_lines((out / "figures").string(), std::string(test) + "_stress_strain",
@@ -110,11 +105,9 @@ void generate_calibration_report(const std::string& path, const std::string& out
     figures << "<h2>" << test << "</h2><p><img src=\"figures/" << r.png << "\" alt=\"" << test
             << " stress-strain\"></p><p>" << colours_note << "</p>\n";
   }
-  j.end_object();
-  j.end_object();
   f.close();
 
-  std::ofstream(out / "summary.json") << j.str() << "\n";
+  std::ofstream(out / "summary.json") << to_json_text(j);
   std::ofstream html(out / "report.html");
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>mdem calibration</title>"
           "<style>body{font-family:sans-serif;max-width:900px;margin:2em auto}td,th{padding:4px 10px;"

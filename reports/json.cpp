@@ -1,130 +1,60 @@
-// JsonWriter: hand-written so that reports/ adds no dependency for one small file.
+// to_json_text: nlohmann's escaping, std::to_chars' doubles, the layout summary.json has always had.
 #include "reports/json.hpp"
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace mdem::reports {
+namespace {
 
-std::string json_escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size() + 2);
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += ch;
-        }
+std::string scalar(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+void newline(std::string& out, int depth) {
+  out += '\n';
+  out.append(2 * static_cast<std::size_t>(depth), ' ');
+}
+
+void write(std::string& out, const Json& j, int depth) {
+  switch (j.type()) {
+    case Json::value_t::object:
+    case Json::value_t::array: {
+      const bool object = j.is_object();
+      out += object ? '{' : '[';
+      bool first = true;
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        if (!first) out += ',';
+        first = false;
+        newline(out, depth + 1);
+        if (object) out += scalar(Json(it.key())) + ": ";
+        write(out, *it, depth + 1);
+      }
+      if (!first) newline(out, depth);
+      out += object ? '}' : ']';
+      return;
     }
+    case Json::value_t::number_float: {
+      const double v = j.get<double>();
+      if (!std::isfinite(v)) {
+        out += "null";
+        return;
+      }
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      out.append(buf, r.ptr);
+      return;
+    }
+    default:
+      out += scalar(j);  // strings, integers, booleans, null
   }
+}
+
+}  // namespace
+
+std::string to_json_text(const Json& j) {
+  std::string out;
+  write(out, j, 0);
+  out += '\n';
   return out;
-}
-
-void JsonWriter::newline() {
-  out_ += '\n';
-  out_.append(2 * counts_.size(), ' ');
-}
-
-void JsonWriter::before_value() {
-  if (after_key_) {
-    after_key_ = false;
-    return;
-  }
-  if (!counts_.empty()) {
-    if (counts_.back()++ > 0) out_ += ',';
-    newline();
-  }
-}
-
-JsonWriter& JsonWriter::key(std::string_view k) {
-  if (counts_.back()++ > 0) out_ += ',';
-  newline();
-  out_ += '"' + json_escape(k) + "\": ";
-  after_key_ = true;
-  return *this;
-}
-
-void JsonWriter::begin_object() {
-  before_value();
-  out_ += '{';
-  counts_.push_back(0);
-}
-
-void JsonWriter::end_object() {
-  const bool empty = counts_.back() == 0;
-  counts_.pop_back();
-  if (!empty) newline();
-  out_ += '}';
-  if (counts_.empty()) out_ += '\n';
-}
-
-void JsonWriter::begin_array() {
-  before_value();
-  out_ += '[';
-  counts_.push_back(0);
-}
-
-void JsonWriter::end_array() {
-  const bool empty = counts_.back() == 0;
-  counts_.pop_back();
-  if (!empty) newline();
-  out_ += ']';
-}
-
-void JsonWriter::value(double v) {
-  before_value();
-  if (!std::isfinite(v)) {
-    out_ += "null";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back to v
-  out_.append(buf, r.ptr);
-}
-
-void JsonWriter::value(long long v) {
-  before_value();
-  out_ += std::to_string(v);
-}
-
-void JsonWriter::value(unsigned long long v) {
-  before_value();
-  out_ += std::to_string(v);
-}
-
-void JsonWriter::value(bool v) {
-  before_value();
-  out_ += v ? "true" : "false";
-}
-
-void JsonWriter::value(std::string_view v) {
-  before_value();
-  out_ += '"' + json_escape(v) + '"';
-}
-
-void JsonWriter::value(const std::optional<double>& v) {
-  if (v)
-    value(*v);
-  else
-    null();
-}
-
-void JsonWriter::null() {
-  before_value();
-  out_ += "null";
 }
 
 }  // namespace mdem::reports

@@ -7,76 +7,58 @@
 namespace mdem::reports {
 namespace {
 
-void write_run(JsonWriter& w, const RunSummary& s, bool with_schema) {
-  w.begin_object();
-  if (with_schema) w.key("schema").value("mdem-summary/1");
-  w.key("file").value(s.file);
-  w.key("scenario_name").value(s.scenario_name);
-  w.key("status").value(s.status);
-  w.key("complete").value(s.complete);
-  w.key("steps").value(static_cast<long long>(s.steps));
-  w.key("dt").value(s.dt);
-  w.key("end_time").value(s.end_time);
-  w.key("time_reached").value(s.time_reached);
-  w.key("particles").value(s.particles);
-  w.key("bonds").value(s.bonds);
-  w.key("frames").value(s.frames);
-  w.key("cracks").begin_object();
-  w.key("tension").value(s.cracks_tension);
-  w.key("shear").value(s.cracks_shear);
-  w.key("total").value(s.cracks_tension + s.cracks_shear);
-  w.end_object();
-  w.key("damage_index").value(s.damage_index);
-  w.key("area").value(s.area);
-  w.key("crack_density").value(s.crack_density);
-  w.key("structure_height").value(s.structure_height);
-  w.key("structure_width").value(s.structure_width);
-  w.key("max_drift").value(s.max_drift);
-  w.key("residual_drift").value(s.residual_drift);
-  w.key("peak_base_shear").value(s.peak_base_shear);
-  w.key("damage_state").value(to_string(s.state));
-  w.key("damage_state_by_index").value(to_string(s.state_by_index));
-  if (s.state_by_drift)
-    w.key("damage_state_by_drift").value(to_string(*s.state_by_drift));
-  else
-    w.key("damage_state_by_drift").null();
-  w.key("divisions").begin_object();
+Json run_json(const RunSummary& s, bool with_schema) {
+  Json j = Json::object();
+  if (with_schema) j["schema"] = "mdem-summary/1";
+  j["file"] = s.file;
+  j["scenario_name"] = s.scenario_name;
+  j["status"] = s.status;
+  j["complete"] = s.complete;
+  j["steps"] = static_cast<long long>(s.steps);
+  j["dt"] = s.dt;
+  j["end_time"] = s.end_time;
+  j["time_reached"] = s.time_reached;
+  j["particles"] = s.particles;
+  j["bonds"] = s.bonds;
+  j["frames"] = s.frames;
+  j["cracks"] = {{"tension", s.cracks_tension}, {"shear", s.cracks_shear}, {"total", s.cracks_tension + s.cracks_shear}};
+  j["damage_index"] = s.damage_index;
+  j["area"] = s.area;
+  j["crack_density"] = s.crack_density;
+  j["structure_height"] = s.structure_height;
+  j["structure_width"] = s.structure_width;
+  j["max_drift"] = number_or_null(s.max_drift);
+  j["residual_drift"] = number_or_null(s.residual_drift);
+  j["peak_base_shear"] = number_or_null(s.peak_base_shear);
+  j["damage_state"] = to_string(s.state);
+  j["damage_state_by_index"] = to_string(s.state_by_index);
+  j["damage_state_by_drift"] = s.state_by_drift ? Json(to_string(*s.state_by_drift)) : Json(nullptr);
+  Json& divisions = j["divisions"] = Json::object();
   std::set<std::string> used;
   for (const DivisionDamage& d : s.divisions) {
     // Keys must be unique; a repeated division name gets "#2", "#3", ...
     std::string name = d.name;
     for (int k = 2; used.count(name); ++k) name = d.name + "#" + std::to_string(k);
     used.insert(name);
-    w.key(name).begin_object();
-    w.key("particles").value(d.particles);
-    w.key("bonds").value(d.bonds);
-    w.key("damage_index").value(d.damage_index);
-    w.key("cracks_tension").value(d.cracks_tension);
-    w.key("cracks_shear").value(d.cracks_shear);
-    w.key("area").value(d.area);
-    w.key("crack_density").value(d.crack_density);
-    w.key("damage_state").value(to_string(d.state));
-    w.end_object();
+    divisions[name] = {{"particles", d.particles},
+                       {"bonds", d.bonds},
+                       {"damage_index", d.damage_index},
+                       {"cracks_tension", d.cracks_tension},
+                       {"cracks_shear", d.cracks_shear},
+                       {"area", d.area},
+                       {"crack_density", d.crack_density},
+                       {"damage_state", to_string(d.state)}};
   }
-  w.end_object();
-  w.end_object();
+  return j;
 }
 
 }  // namespace
 
 std::string summary_json(const std::vector<RunReport>& runs) {
-  JsonWriter w;
-  if (runs.size() == 1) {
-    write_run(w, runs[0].summary, true);
-  } else {
-    w.begin_object();
-    w.key("schema").value("mdem-summary/1");
-    w.key("runs").begin_array();
-    for (const RunReport& r : runs) write_run(w, r.summary, false);
-    w.end_array();
-    w.end_object();
-  }
-  return w.str();
+  if (runs.size() == 1) return to_json_text(run_json(runs[0].summary, true));
+  Json j = {{"schema", "mdem-summary/1"}, {"runs", Json::array()}};
+  for (const RunReport& r : runs) j["runs"].push_back(run_json(r.summary, false));
+  return to_json_text(j);
 }
 
 }  // namespace mdem::reports

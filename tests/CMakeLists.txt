@@ -23,7 +23,7 @@ mdem_folder_tests(solver mdem_solver mdem_h5)
 mdem_folder_tests(records mdem_records)
 mdem_folder_tests(structures mdem_structures mdem_solver)
 mdem_folder_tests(calibrate mdem_calibrate)
-mdem_folder_tests(reports mdem_reports mdem_h5)
+mdem_folder_tests(reports mdem_reports mdem_h5 nlohmann_json::nlohmann_json)
 mdem_folder_tests(app mdem_app)
 
 # Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
