@@ -18,6 +18,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <pugixml.hpp>
+
 #include "h5/file.hpp"
 
 namespace mdem::solver {
@@ -468,88 +470,118 @@ void RunWriter::abandon() noexcept {
 }
 
 void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
-  h5::init();
-  const hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot open " + h5_path + " to describe it in XDMF");
-  auto dims_of = [&](const char* path) {
-    std::vector<hsize_t> dims;
-    const hid_t ds = H5Dopen2(f, path, H5P_DEFAULT);
-    if (ds < 0) return dims;
-    const hid_t sp = H5Dget_space(ds);
-    dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(sp)));
-    H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
-    H5Sclose(sp);
-    H5Dclose(ds);
-    return dims;
-  };
-  const auto pos = dims_of("/frames/position");
-  const auto bst = dims_of("/frames/bond_state");
-  std::vector<double> times(pos.empty() ? 0 : pos[0]);
-  if (!times.empty()) {
-    const hid_t ds = H5Dopen2(f, "/frames/time", H5P_DEFAULT);
-    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data());
-    H5Dclose(ds);
+  std::vector<hsize_t> pos, bst;
+  std::vector<double> times;
+  try {
+    const h5::File f(h5_path, h5::File::Mode::read);
+    if (f.exists("/frames/position")) pos = f.dims("/frames/position");
+    if (f.exists("/frames/bond_state")) bst = f.dims("/frames/bond_state");
+    if (!pos.empty() && pos[0] > 0) times = f.read<double>("/frames/time");
+  } catch (const h5::Error&) {
+    throw std::runtime_error("cannot open " + h5_path + " to describe it in XDMF");
   }
-  H5Fclose(f);
-  const std::size_t frames = times.size();
+  const std::size_t frames = pos.empty() ? 0 : pos[0];  // the datasets' first dimension
+  const std::size_t timed = std::min(frames, times.size());
   const hsize_t n = pos.size() > 1 ? pos[1] : 0;
   const hsize_t m = bst.size() > 1 ? bst[1] : 0;
   const std::string h5 = std::filesystem::path(h5_path).filename().string();
 
-  std::ostringstream x;
-  auto slab = [&](std::size_t frame, const char* dataset, hsize_t count, hsize_t comps, const char* number, int precision) {
-    std::ostringstream s;
-    std::ostringstream tail;  // " comps" for vectors
-    if (comps > 1) tail << ' ' << comps;
-    s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << count << tail.str() << "\">"
-      << "<DataItem Dimensions=\"3 " << (comps > 1 ? 3 : 2) << "\" Format=\"XML\">" << frame << " 0" << (comps > 1 ? " 0" : "")
-      << " 1 1" << (comps > 1 ? " 1" : "") << " 1 " << count << tail.str() << "</DataItem>"
-      << "<DataItem Dimensions=\"" << frames << " " << count << tail.str()
-      << "\" NumberType=\"" << number << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << ":" << dataset
-      << "</DataItem></DataItem>";
-    return s.str();
-  };
-  auto whole = [&](const char* dataset, const std::string& dims, const char* number, int precision) {
-    return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number + "\" Precision=\"" +
-           std::to_string(precision) + "\" Format=\"HDF\">" + h5 + ":" + dataset + "</DataItem>";
-  };
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
-  x << "<Grid Name=\"discs\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t fr = 0; fr < frames; ++fr) {
-    x << "<Grid Name=\"discs_" << fr << "\" GridType=\"Uniform\"><Time Value=\"" << times[fr] << "\"/>"
-      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>"
-      << "<Geometry GeometryType=\"XY\">" << slab(fr, "/frames/position", n, 2, "Float", 8) << "</Geometry>"
-      << "<Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << whole("/particles/radius", std::to_string(n), "Float", 8) << "</Attribute>"
-      << "<Attribute Name=\"division\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << whole("/particles/division", std::to_string(n), "Int", 4) << "</Attribute>"
-      << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-      << slab(fr, "/frames/velocity", n, 2, "Float", 8) << "</Attribute>"
-      << "<Attribute Name=\"rotation\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << slab(fr, "/frames/rotation", n, 1, "Float", 8) << "</Attribute></Grid>\n";
-  }
-  x << "</Grid>\n";
-  if (m > 0) {
-    x << "<Grid Name=\"pore_springs\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t fr = 0; fr < frames; ++fr) {
-      x << "<Grid Name=\"pore_springs_" << fr << "\" GridType=\"Uniform\"><Time Value=\"" << times[fr] << "\"/>"
-        << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << m << "\" NodesPerElement=\"2\">"
-        << whole("/bonds/connectivity", std::to_string(m) + " 2", "Int", 4) << "</Topology>"
-        << "<Geometry GeometryType=\"XY\">" << slab(fr, "/frames/position", n, 2, "Float", 8) << "</Geometry>"
-        << "<Attribute Name=\"state\" AttributeType=\"Scalar\" Center=\"Cell\">"
-        << slab(fr, "/frames/bond_state", m, 1, "UChar", 1) << "</Attribute>"
-        << "<Attribute Name=\"normal_force\" AttributeType=\"Scalar\" Center=\"Cell\">"
-        << slab(fr, "/frames/bond_normal_force", m, 1, "Float", 8) << "</Attribute></Grid>\n";
+  // "a b c" from numbers, XDMF's way of writing dimensions and index tuples.
+  auto list = [](std::initializer_list<hsize_t> v) {
+    std::string out;
+    for (hsize_t x : v) {
+      if (!out.empty()) out += ' ';
+      out += std::to_string(x);
     }
-    x << "</Grid>\n";
+    return out;
+  };
+  auto hdf_item = [&](pugi::xml_node parent, const char* dataset, const std::string& dims, const char* number,
+                      int precision) {
+    pugi::xml_node d = parent.append_child("DataItem");
+    d.append_attribute("Dimensions") = dims.c_str();
+    d.append_attribute("NumberType") = number;
+    d.append_attribute("Precision") = precision;
+    d.append_attribute("Format") = "HDF";
+    d.text() = (h5 + ":" + dataset).c_str();
+  };
+  // Frame `frame` of a [F, count(, comps)] dataset: a hyperslab (start, stride, count) of it.
+  auto slab = [&](pugi::xml_node parent, std::size_t frame, const char* dataset, hsize_t count, hsize_t comps,
+                  const char* number, int precision) {
+    const bool vec = comps > 1;
+    pugi::xml_node s = parent.append_child("DataItem");
+    s.append_attribute("ItemType") = "HyperSlab";
+    s.append_attribute("Dimensions") = (vec ? list({count, comps}) : list({count})).c_str();
+    pugi::xml_node sel = s.append_child("DataItem");
+    sel.append_attribute("Dimensions") = vec ? "3 3" : "3 2";
+    sel.append_attribute("Format") = "XML";
+    sel.text() = (vec ? list({frame, 0, 0, 1, 1, 1, 1, count, comps}) : list({frame, 0, 1, 1, 1, count})).c_str();
+    hdf_item(s, dataset, vec ? list({frames, count, comps}) : list({frames, count}), number, precision);
+  };
+  auto attribute = [](pugi::xml_node grid, const char* name, const char* type, const char* center) {
+    pugi::xml_node a = grid.append_child("Attribute");
+    a.append_attribute("Name") = name;
+    a.append_attribute("AttributeType") = type;
+    a.append_attribute("Center") = center;
+    return a;
+  };
+  auto frame_grid = [&](pugi::xml_node collection, const std::string& name, std::size_t fr) {
+    pugi::xml_node g = collection.append_child("Grid");
+    g.append_attribute("Name") = (name + "_" + std::to_string(fr)).c_str();
+    g.append_attribute("GridType") = "Uniform";
+    std::ostringstream t;  // six significant digits, as the frames' times have always been written here
+    t << times[fr];
+    g.append_child("Time").append_attribute("Value") = t.str().c_str();
+    return g;
+  };
+  auto topology = [](pugi::xml_node grid, const char* type, hsize_t elements, const char* nodes) {
+    pugi::xml_node t = grid.append_child("Topology");
+    t.append_attribute("TopologyType") = type;
+    t.append_attribute("NumberOfElements") = std::to_string(elements).c_str();
+    t.append_attribute("NodesPerElement") = nodes;
+    return t;
+  };
+  auto geometry = [&](pugi::xml_node grid, std::size_t fr) {
+    pugi::xml_node geo = grid.append_child("Geometry");
+    geo.append_attribute("GeometryType") = "XY";
+    slab(geo, fr, "/frames/position", n, 2, "Float", 8);
+  };
+  auto collection = [](pugi::xml_node domain, const char* name) {
+    pugi::xml_node c = domain.append_child("Grid");
+    c.append_attribute("Name") = name;
+    c.append_attribute("GridType") = "Collection";
+    c.append_attribute("CollectionType") = "Temporal";
+    return c;
+  };
+
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  pugi::xml_node xdmf = doc.append_child("Xdmf");
+  xdmf.append_attribute("Version") = "3.0";
+  pugi::xml_node domain = xdmf.append_child("Domain");
+  pugi::xml_node discs = collection(domain, "discs");
+  for (std::size_t fr = 0; fr < timed; ++fr) {
+    pugi::xml_node g = frame_grid(discs, "discs", fr);
+    topology(g, "Polyvertex", n, "1");
+    geometry(g, fr);
+    hdf_item(attribute(g, "radius", "Scalar", "Node"), "/particles/radius", std::to_string(n), "Float", 8);
+    hdf_item(attribute(g, "division", "Scalar", "Node"), "/particles/division", std::to_string(n), "Int", 4);
+    slab(attribute(g, "velocity", "Vector", "Node"), fr, "/frames/velocity", n, 2, "Float", 8);
+    slab(attribute(g, "rotation", "Scalar", "Node"), fr, "/frames/rotation", n, 1, "Float", 8);
   }
-  x << "</Domain>\n</Xdmf>\n";
+  if (m > 0) {
+    pugi::xml_node springs = collection(domain, "pore_springs");
+    for (std::size_t fr = 0; fr < timed; ++fr) {
+      pugi::xml_node g = frame_grid(springs, "pore_springs", fr);
+      hdf_item(topology(g, "Polyline", m, "2"), "/bonds/connectivity", list({m, 2}), "Int", 4);
+      geometry(g, fr);
+      slab(attribute(g, "state", "Scalar", "Cell"), fr, "/frames/bond_state", m, 1, "UChar", 1);
+      slab(attribute(g, "normal_force", "Scalar", "Cell"), fr, "/frames/bond_normal_force", m, 1, "Float", 8);
+    }
+  }
   const std::string tmp = xdmf_path + ".partial";
-  {
-    std::ofstream out(tmp);
-    out << x.str();
-    if (!out) throw std::runtime_error("cannot write " + xdmf_path);
-  }
+  if (!doc.save_file(tmp.c_str(), " ", pugi::format_default, pugi::encoding_utf8))
+    throw std::runtime_error("cannot write " + xdmf_path);
   std::filesystem::rename(tmp, xdmf_path);
 }
 
