@@ -11,7 +11,7 @@ CMAKE_FLAGS ?=
 
 DEBIAN_PACKAGES = build-essential cmake ninja-build pkg-config \
   libeigen3-dev libnlopt-cxx-dev libgsl-dev libyaml-cpp-dev libhdf5-dev hdf5-tools \
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libcairo2-dev libplplot-dev plplot-driver-cairo \
+  libgtest-dev libcli11-dev libfmt-dev libcairo2-dev libplplot-dev plplot-driver-cairo \
   libxxhash-dev nlohmann-json3-dev libpugixml-dev
 
 .PHONY: deps configure build test test-fast demo bench clean
