@@ -13,6 +13,7 @@
 
 #include "app/material_file.hpp"
 #include "app/mix_file.hpp"
+#include "app/yaml_reader.hpp"
 #include "calibrate/calibrate.hpp"
 #include "calibrate/curves.hpp"
 #include "calibrate/journal.hpp"
@@ -120,7 +121,10 @@ int calibrate_command(const CalibrateArgs& args) {
   try {
     c = calibrate::calibrate(mix, options);
   } catch (const InputError& e) {
-    throw InputError(args.mix + ": " + e.what());  // e.g. gravel larger than the specimen
+    // e.g. gravel larger than the specimen: at the mix file's key. The specimen's packing is
+    // built from `gravel`, its size from `specimen` (mix_file.cpp).
+    rethrow_located(Node::load_file(args.mix), e,
+                    {{"structure.packing", "gravel"}, {"packing", "gravel"}, {"structure", "specimen"}});
   } catch (const std::invalid_argument& e) {
     throw InputError(args.mix + ": " + e.what());
   }

@@ -273,7 +273,11 @@ Scenario read(const Node& root, const std::string& text) {
   }
   double mean_diameter = 0.0;
   std::string packing;  // the materials are adapted to it (a lattice has its own spring relations)
-  model.assembly = read_structure(root["structure"], model.settings.seed, &mean_diameter, &packing);
+  try {
+    model.assembly = read_structure(root["structure"], model.settings.seed, &mean_diameter, &packing);
+  } catch (const InputError& e) {
+    rethrow_located(root, e, {{"packing", "structure.packing"}, {"region", "structure"}, {"block", "structure"}});
+  }
   const double t = model.assembly.thickness;
 
   // Materials per division: its own name, else `rebar`→`steel`, else `concrete`/`default`.

@@ -149,6 +149,60 @@ std::string Node::describe() const {
   return "\"" + s + "\"";
 }
 
+void rethrow_located(const Node& root, const InputError& e,
+                     std::initializer_list<std::pair<std::string_view, std::string_view>> aliases) {
+  const std::string msg = e.what();
+  const std::string& file = root.file();
+  if (msg.rfind(file + ":", 0) == 0) throw e;
+  const std::size_t colon = msg.find(": ");
+  std::string key = colon == std::string::npos ? std::string() : msg.substr(0, colon);
+  if (key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") != std::string::npos)
+    key.clear();
+  for (const auto& [from, to] : aliases) {
+    if (key == from || key.rfind(std::string(from) + ".", 0) == 0 || key.rfind(std::string(from) + "[", 0) == 0) {
+      key = std::string(to) + key.substr(from.size());
+      break;
+    }
+  }
+  // Walk "a.b[2].c" as far as the file has it. (emplace, never assignment: assigning a
+  // YAML::Node writes into the tree it refers to.)
+  std::optional<Node> at;
+  std::optional<Node> cur(root);
+  std::size_t p = 0;
+  while (p < key.size()) {
+    const std::size_t end = key.find_first_of(".[", p);
+    const std::string name = key.substr(p, end == std::string::npos ? std::string::npos : end - p);
+    if (!cur->is_map() || !cur->has(name)) break;
+    cur.emplace((*cur)[name]);
+    at.emplace(*cur);
+    p = end == std::string::npos ? key.size() : end;
+    bool stop = false;
+    while (!stop && p < key.size() && key[p] == '[') {
+      const std::size_t close = key.find(']', p);
+      const std::string digits = close == std::string::npos ? "" : key.substr(p + 1, close - p - 1);
+      if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos ||
+          !cur->is_sequence()) {
+        stop = true;
+        break;
+      }
+      const auto items = cur->items();
+      const std::size_t k = std::stoul(digits);
+      if (k >= items.size()) {
+        stop = true;
+        break;
+      }
+      cur.emplace(items[k]);
+      at.emplace(*cur);
+      p = close + 1;
+    }
+    if (stop || (p < key.size() && key[p] != '.')) break;
+    if (p < key.size()) ++p;
+  }
+  // The library's own key stays in the message: it is what the user reads.
+  if (at) throw InputError(input_location(file, at->line(), at->column(), "") + msg);
+  throw InputError(input_location(file, 0, 0, "") + msg);
+}
+
 void Node::fail(const std::string& what) const {
   throw InputError(input_location(file(), line_, column_, path_) + what);
 }

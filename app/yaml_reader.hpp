@@ -87,4 +87,14 @@ class Node {
   int column_ = 0;
 };
 
+// An InputError raised by a library that knows no YAML (structures/, calibrate/), whose message
+// starts with the key it is about ("structure.span: expected more than ..."), rethrown with the
+// file:line:column of that key: "s.yaml:5:9: structure.span: expected more than ...". The key is
+// looked up from `root`, after renaming a leading library prefix by `aliases` (e.g. the
+// packing of a calibration specimen is the mix file's "gravel"); a key only partly in the file
+// takes the place of its deepest part that is, one not in it at all the file alone. A message
+// that already names the file passes unchanged.
+[[noreturn]] void rethrow_located(const Node& root, const InputError& e,
+                                  std::initializer_list<std::pair<std::string_view, std::string_view>> aliases = {});
+
 }  // namespace mdem::app
