@@ -12,7 +12,7 @@ solver/run_writer.hpp solver/checkpoint.hpp
 records/records.hpp records/baseline.hpp records/generators.hpp records/integrate.hpp records/interpolate.hpp
 records/readers.hpp records/record.hpp records/resample.hpp records/response_spectrum.hpp records/scaling.hpp
 records/support_motion.hpp records/time_series.hpp records/units.hpp
-structures/templates.hpp structures/packing.hpp structures/measure.hpp structures/geometry.hpp
+structures/templates.hpp structures/packing.hpp structures/measure.hpp structures/geometry.hpp structures/rng.hpp
 calibrate/calibrate.hpp calibrate/curves.hpp calibrate/elastic.hpp calibrate/journal.hpp calibrate/lab_test.hpp
 reports/report.hpp reports/calibration_report.hpp
 "
