@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "mdem/input_error.hpp"
 #include "structures/cell_grid.hpp"
@@ -355,6 +356,16 @@ RebarLength rebar_length_from(std::string_view word, const std::string& key) {
   throw InputError(key + ": expected \"long\" or \"short\", got \"" + std::string(word) + "\"");
 }
 
+// A structure template standing on its ground: the spec's packing, ground and thickness.
+template <typename Spec>
+Assembly build_on_ground(Plan plan, const Spec& spec, uint64_t seed) {
+  plan.packing = spec.packing;
+  plan.supports = Supports::ground;
+  plan.ground = spec.ground;
+  plan.thickness = spec.thickness;
+  return Builder(plan, seed).build();
+}
+
 Assembly make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   spec.packing.validate("structure.packing");
   check_fits(spec.packing.largest(), spec.width, "structure.width");
@@ -408,11 +419,7 @@ Assembly make_frame(const FrameSpec& spec, uint64_t seed) {
     plan.joints.push_back({"ground", "column_left", JointKind::bonded});
     plan.joints.push_back({"ground", "column_right", JointKind::bonded});
   }
-  plan.packing = spec.packing;
-  plan.supports = Supports::ground;
-  plan.ground = spec.ground;
-  plan.thickness = spec.thickness;
-  return Builder(plan, seed).build();
+  return build_on_ground(std::move(plan), spec, seed);
 }
 
 Assembly make_wall(const WallSpec& spec, uint64_t seed) {
@@ -422,11 +429,7 @@ Assembly make_wall(const WallSpec& spec, uint64_t seed) {
   Plan plan;
   plan.shapes = {rect("wall", 0.0, 0.0, spec.width, spec.height)};
   plan.joints = {{"ground", "wall", JointKind::bonded}};
-  plan.packing = spec.packing;
-  plan.supports = Supports::ground;
-  plan.ground = spec.ground;
-  plan.thickness = spec.thickness;
-  return Builder(plan, seed).build();
+  return build_on_ground(std::move(plan), spec, seed);
 }
 
 Assembly make_framed_wall(const FramedWallSpec& spec, uint64_t seed) {
@@ -446,11 +449,7 @@ Assembly make_framed_wall(const FramedWallSpec& spec, uint64_t seed) {
                  {"wall", "column_left", wf},   {"wall", "column_right", wf},
                  {"wall", "beam", wf},          {"ground", "wall", JointKind::bonded},
                  {"ground", "column_left", JointKind::bonded}, {"ground", "column_right", JointKind::bonded}};
-  plan.packing = spec.packing;
-  plan.supports = Supports::ground;
-  plan.ground = spec.ground;
-  plan.thickness = spec.thickness;
-  return Builder(plan, seed).build();
+  return build_on_ground(std::move(plan), spec, seed);
 }
 
 Assembly make_rc_pier(const RcPierSpec& spec, uint64_t seed) {
@@ -478,11 +477,7 @@ Assembly make_rc_pier(const RcPierSpec& spec, uint64_t seed) {
   }
   plan.joints = {{"concrete", "rebar", JointKind::bonded}, {"ground", "concrete", JointKind::bonded}};
   if (rb.anchored) plan.joints.push_back({"ground", "rebar", JointKind::bonded});
-  plan.packing = spec.packing;
-  plan.supports = Supports::ground;
-  plan.ground = spec.ground;
-  plan.thickness = spec.thickness;
-  return Builder(plan, seed).build();
+  return build_on_ground(std::move(plan), spec, seed);
 }
 
 Assembly make_geometry(const GeometrySpec& spec, uint64_t seed) {
