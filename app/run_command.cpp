@@ -102,6 +102,7 @@ int run_command(const RunArgs& args) {
   opt.checkpoint_seconds = checkpoint_seconds;
   opt.scenario_path = scenario_path;
   if (resume) opt.resume_from = from.source;
+  opt.warnings = sc.warnings;  // a resumed run keeps those its file has
   for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
 
   std::cout << "mdem run: " << m.name << "\n";

@@ -49,6 +49,7 @@ RunReport build_run(const RunFile& run, const fs::path& outdir, const std::strin
   if (!run.meta().has_complete) r.notes.push_back("/meta complete is absent: the run is treated as incomplete.");
   if (!r.summary.complete && run.meta().has_complete)
     r.notes.push_back("The run is incomplete (status: " + run.meta().status + ").");
+  for (const std::string& w : run.meta().warnings) r.notes.push_back("The run warned: " + w);
 
   r.view = make_view(run);
   std::vector<FrameData> frames;

@@ -33,6 +33,9 @@ struct RunOptions {
   // taken from the checkpoint.
   std::string resume_from;
   std::string scenario_path;      // written to /meta so that a resume resolves relative paths alike
+  // What the input said at the start that a reader of the results must know (a material used
+  // at another particle size, ...): kept in /meta/warnings, shown in the report.
+  std::vector<std::string> warnings;
 };
 
 struct RunOutcome {

@@ -177,7 +177,8 @@ struct RunWriter::Impl {
   void write_cracks(const Simulation& sim);
 };
 
-RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path)
+RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path,
+                     const std::vector<std::string>& warnings)
     : impl_(std::make_unique<Impl>(path)) {
   Impl& w = *impl_;
   w.file.open(w.partial_path, h5::File::Mode::create);
@@ -207,6 +208,7 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   f.attr("/meta", "steps", int64_t{0});
 
   f.write_strings("/divisions/name", model.assembly.division_names);
+  if (!warnings.empty()) f.write_strings("/meta/warnings", warnings);
   f.write_strings("/supports/name", model.assembly.support_names);
   std::vector<double> radius(w.n);
   for (std::size_t k = 0; k < w.n; ++k) radius[k] = d.kin[k].radius;
