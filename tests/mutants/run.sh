@@ -44,6 +44,9 @@ done <"$list"
 # file is not rebuilt.
 mkdir -p "$work/src"
 (cd "$repo" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$work/src"
+# Files removed from the tree since the last call go from the copy too (a source glob would find them).
+(cd "$repo" && git ls-files --cached --others --exclude-standard | sort) >"$work/files.txt"
+(cd "$work/src" && find . -type f | sed 's|^\./||' | sort | comm -23 - "$work/files.txt" | while IFS= read -r f; do rm -f -- "$f"; done)
 cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMDEM_BUILD_BENCH=OFF >"$work/configure.log" 2>&1 \
   || { echo "configure failed: $work/configure.log" >&2; exit 2; }
 solver_suites=$(sed -n 's/^TEST_\{0,1\}F\{0,1\}(\([A-Za-z0-9_]*\),.*/\1/p' "$work/src"/tests/solver/*.cpp | sort -u | paste -sd'|')
