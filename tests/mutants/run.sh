@@ -72,7 +72,11 @@ start=$(date +%s)
 echo "building the unbroken tree ..."
 cmake --build "$work/build" -j "$jobs" >"$work/build.log" 2>&1 || { echo "the unbroken tree does not build: $work/build.log" >&2; exit 2; }
 base=$(first_failure)
-if [ -n "$base" ]; then echo "the unbroken tree fails a test ($base): fix that first" >&2; exit 2; fi
+if [ -n "$base" ]; then
+  echo "the unbroken tree fails a test ($base): fix that first (if make test-fast passes, the incremental" \
+    "build here is stale after a reorganised tree: rm -rf $work/build)" >&2
+  exit 2
+fi
 echo "unbroken tree: every test passes ($(( $(date +%s) - start )) s)"
 
 caught=0 survived=0 stale=0 tried=0
