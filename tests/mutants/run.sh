@@ -44,6 +44,10 @@ done <"$list"
 # file is not rebuilt.
 mkdir -p "$work/src"
 (cd "$repo" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$work/src"
+# A call that was interrupted while a break was applied left it built: the copy now holds the
+# original again (tar), but older than the broken build's objects, so mark it new.
+[ -s "$work/applied" ] && [ -f "$work/src/$(cat "$work/applied")" ] && touch "$work/src/$(cat "$work/applied")"
+rm -f "$work/applied"
 # Files removed from the tree since the last call go from the copy too (a source glob would find them).
 (cd "$repo" && git ls-files --cached --others --exclude-standard | sort) >"$work/files.txt"
 (cd "$work/src" && find . -type f | sed 's|^\./||' | sort | comm -23 - "$work/files.txt" | while IFS= read -r f; do rm -f -- "$f"; done)
@@ -95,6 +99,8 @@ for k in "${!names[@]}"; do
   else
     content=$(cat "$original"; printf x)
     content=${content%x}
+    printf '%s\n' "$file" >"$work/applied"
+    trap 'cp -p "$original" "$target"; touch "$target"; rm -f "$work/applied"' EXIT
     printf '%s' "${content/"$from"/"$to"}" >"$target"
     if ! cmake --build "$work/build" -j "$jobs" >"$work/build.log" 2>&1; then
       line="STALE     $name: does not build ($work/build.log)"
@@ -111,6 +117,8 @@ for k in "${!names[@]}"; do
     fi
     cp -p "$original" "$target"
     touch "$target"  # newer than the broken build's objects: the next build compiles it again
+    rm -f "$work/applied"
+    trap - EXIT
   fi
   line="$line ($(( $(date +%s) - t0 )) s)"
   echo "$line" | tee -a "$report"
