@@ -72,12 +72,9 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
     choice.dt = choice.eq11;
     choice.criterion = "eq. 11: 0.5 x D_min / V_p";
   }
-  if (!(choice.dt < 1e300)) {  // nothing connected: free fall; pick a step from the geometry
-    double rmin = std::numeric_limits<double>::max();
-    for (const Kinematics& q : d.kin) rmin = std::min(rmin, q.radius);
+  if (!(choice.dt < 1e300)) {  // nothing connected: free fall, no spring limits the step
     choice.dt = s.dt > 0.0 ? s.dt : 1e-4;
     choice.criterion = s.dt > 0.0 ? "given in the input" : "no springs: default 1e-4 s";
-    (void)rmin;
   }
   if (s.dt_factor != 1.0) {
     choice.dt *= s.dt_factor;

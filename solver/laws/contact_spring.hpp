@@ -3,7 +3,6 @@
 // slip limit. contact_spring() is the spring, contact_force() what the integrator applies; the
 // force pass and every output that reports a contact force call these.
 #pragma once
-#include <algorithm>
 #include <cmath>
 
 #include "solver/laws/dashpot.hpp"

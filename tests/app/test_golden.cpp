@@ -8,6 +8,7 @@
 // (the values are rewritten, the tolerances and comments kept; review the diff).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
