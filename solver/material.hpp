@@ -14,6 +14,9 @@ struct Material {
   double alpha = 1.05;              // bonding range, eq. 3: bond when (r_i + r_j)·α > D_ij,0
   double beta = 1.0005;             // critical strain, eq. 6: break when D_ij > β·L_ij
   double cohesion = 0.0;            // C of eq. 7 [N]
+  // u_f: stretch at which a softening pore-spring is fully separated [m]; 0: the paper's one-step
+  // break. Set from the fracture energy G_f by the calibration (solver/laws/pore_spring.hpp).
+  double softening_opening = 0.0;
   double pore_friction = 0.5;       // μ of eq. 7, also friction of cracked pore-springs
   double contact_friction = 0.5;    // μ_c: Coulomb limit of element springs |F_t| ≤ μ_c·F_n
   double dashpot_ratio = 0.0;       // relative-velocity dashpots as a fraction of critical, per spring

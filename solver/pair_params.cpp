@@ -33,6 +33,7 @@ PairTable make_pair_table(const std::vector<Material>& materials, const std::vec
       p.pore_friction = std::min(ma.pore_friction, mb.pore_friction);
       p.dashpot_ratio = std::max(ma.dashpot_ratio, mb.dashpot_ratio);
       p.alpha = std::min(ma.alpha, mb.alpha);
+      p.softening_opening = std::min(ma.softening_opening, mb.softening_opening);
       p.bonded = a == b;
       table.rows[static_cast<std::size_t>(a * d + b)] = p;
     }

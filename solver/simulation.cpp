@@ -195,6 +195,7 @@ void Simulation::Impl::create_bonds() {
   }
   b.shear_force.assign(count, 0.0);
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
+  b.softening.assign(count, 0.0);
 }
 
 // New Verlet list: the pairs within reach now, merged with the bonds, so that every
@@ -374,8 +375,10 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
         double fn = 0.0, fs = 0.0;
         if (bond >= 0) {
           const auto state = static_cast<BondState>(b.state[bond]);
-          const laws::PoreSpringForce r = laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state);
+          const laws::PoreSpringForce r =
+              laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state, b.softening[bond]);
           b.shear_force[bond] = r.spring.shear;
+          if (r.spring.softening != b.softening[bond]) b.softening[bond] = r.spring.softening;
           if (r.spring.state != state) {
             b.state[bond] = static_cast<uint8_t>(r.spring.state);
             const auto slot = static_cast<std::size_t>(break_count.fetch_add(1, std::memory_order_relaxed) - broken_before);
@@ -590,12 +593,17 @@ int64_t Simulation::touching_contacts() const {
 }
 // The spring force of a bond at the current positions, from the law the force pass applies
 // (laws::pore_spring, with no slip this instant): its state is the one the force pass left.
-double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
-  const auto q = static_cast<std::size_t>(bond);
+double Simulation::Impl::bond_distance(int32_t i, int32_t j) const {
   const double dx = d.kin[j].x - d.kin[i].x, dz = d.kin[j].z - d.kin[i].z;
-  return laws::pore_spring(table.rows[row], std::sqrt(dx * dx + dz * dz), b.rest_length[q], b.shear_force[q], 0.0,
-                           static_cast<BondState>(b.state[q]))
-      .normal;
+  return std::sqrt(dx * dx + dz * dz);
+}
+laws::PoreSpringResult Simulation::Impl::bond_spring(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
+  const auto q = static_cast<std::size_t>(bond);
+  return laws::pore_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.shear_force[q], 0.0,
+                           static_cast<BondState>(b.state[q]), b.softening[q]);
+}
+double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
+  return bond_spring(bond, i, j, row).normal;
 }
 
 void Simulation::bond_normal_forces(std::vector<double>& out) const {
@@ -655,14 +663,17 @@ Observables Simulation::observe() const {
   }
   auto drop = [&](const Impl::ReferenceDisc& r) { return r.disc < 0 ? 0.0 : r.z0 - d.kin[r.disc].z; };
   if (s.platen_top != 0) o.platen_displacement = drop(s.platen_top_disc) - drop(s.platen_bottom_disc);
-  // Strain energy: ½k·δ² in the normal springs, F_t²/(2k_s) in the tangential ones.
-  double se = 0.0;
+  // Strain energy: what the pore-springs hold (laws::pore_spring_stored_energy), ½k·δ² in the
+  // element springs' normal and F_t²/(2k_s) in their tangential parts; fracture work: what the
+  // pore-springs have dissipated by cracking (laws::pore_spring_fracture_work).
+  double se = 0.0, fw = 0.0;
   s.c.for_each_bond([&](int32_t q, int32_t i, int32_t j, int32_t bond) {
     const uint16_t row = s.c.row(static_cast<std::size_t>(q));
     const PairParams& p = s.table.rows[row];
-    const double fn = s.bond_normal_force(bond, i, j, row), fs = s.b.shear_force[static_cast<std::size_t>(bond)];
-    if (p.kn_pore > 0.0) se += 0.5 * fn * fn / p.kn_pore;
-    if (p.ks_pore > 0.0) se += 0.5 * fs * fs / p.ks_pore;
+    const auto k = static_cast<std::size_t>(bond);
+    const double stretch = s.bond_distance(i, j) - s.b.rest_length[k];
+    se += laws::pore_spring_stored_energy(p, stretch, s.bond_normal_force(bond, i, j, row), s.b.shear_force[k]);
+    fw += laws::pore_spring_fracture_work(p, s.b.rest_length[k], s.b.softening[k]);
   });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
     if (!overlapping(d.kin[i], d.kin[j])) return;
@@ -672,6 +683,7 @@ Observables Simulation::observe() const {
     if (p.ks_contact > 0.0) se += 0.5 * fs * fs / p.ks_contact;
   });
   o.strain_energy = se;
+  o.fracture_work = fw;
   o.cracks_tension = s.cracks_tension;
   o.cracks_shear = s.cracks_shear;
   return o;

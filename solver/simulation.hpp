@@ -27,6 +27,7 @@ struct Observables {
   double ground_acceleration = 0.0, ground_displacement = 0.0;
   double base_shear = 0.0, top_displacement = 0.0;
   double kinetic_energy = 0.0, strain_energy = 0.0;
+  double fracture_work = 0.0;  // energy the pore-springs have dissipated by cracking [J]
   int64_t cracks_tension = 0, cracks_shear = 0;
   double platen_force = 0.0, platen_displacement = 0.0, lateral_strain = 0.0;
 };

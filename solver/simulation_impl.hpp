@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/laws/pore_spring.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/simulation.hpp"
 #include "solver/thread_shares.hpp"
@@ -78,7 +79,11 @@ struct Simulation::Impl {
   void force_pass(int thread, int team, bool second_half_kick, int64_t broken_before, int64_t& touching,
                   double& worst);
   void finish_forces(int64_t broken_before, int64_t touching);
-  // Spring force of bond `bond`, the pair (i, j) of pair-table row `row` (bond_normal_forces).
+  // The spring of bond `bond`, the pair (i, j) of pair-table row `row`, at the current positions
+  // (laws::pore_spring with no slip this instant; its state is the one the force pass left), and
+  // its normal force (bond_normal_forces).
+  laws::PoreSpringResult bond_spring(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
+  double bond_distance(int32_t i, int32_t j) const;
   double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
   // worst: the largest step_fraction of this step, reduced in the last kick.
   bool watchdog(double worst);

@@ -47,6 +47,7 @@ struct Bonds {
   std::vector<double> rest_length;        // L_ij [m]
   std::vector<double> shear_force;        // tangential spring force, local frame [N]
   std::vector<uint8_t> state;             // BondState
+  std::vector<double> softening;          // ξ ∈ [0, 1] of the softening branch (laws/pore_spring.hpp)
 
   std::size_t size() const { return rest_length.size(); }
 };

@@ -1,8 +1,27 @@
-// Pore-spring law of paper eq. 3–7: tension break at D > β·L (eq. 6), Coulomb shear break at
-// τ_c = C + μ·F_n (eq. 7); a cracked spring (state 2) acts only in compression, its shear bounded
-// by friction. pore_spring() is the spring and its criteria; pore_spring_force() adds the
-// dashpots and their friction bound: the force the integrator applies. Both the force pass and
-// every output that reports a pore-spring force call these (solver/simulation.cpp).
+// Pore-spring law of paper eq. 3–7 with a softening branch regularised by fracture energy
+// (docs/method.md, "Softening pore-springs"). The onsets are the paper's: the tension
+// criterion of eq. 6 (D > β·L) and the Coulomb criterion of eq. 7 (|F_s| > C + μ·F_n). Past an
+// onset the spring does not break at once (the paper's one-step passage to state 2) but
+// softens along a straight line, Hillerborg's fictitious crack applied to one spring (crack
+// band, Bažant & Oh 1983): its tensile force falls from k_n,p·u₀ at the onset stretch
+// u₀ = (β − 1)·L to 0 at the stretch u_f (PairParams::softening_opening), unloading towards the
+// origin (secant, so closing a crack restores compression at full stiffness), and its cohesion
+// falls in step. The spring then dissipates W_f = ½·k_n,p·u₀·u_f, which the calibration sets to
+// G_f times the crack area the spring stands for (calibrate/elastic.hpp): u_f does not depend
+// on L, so W_f ∝ L and a crack dissipates G_f per unit area whatever the disc size.
+//
+// One history variable per spring, the softening ξ ∈ [0, 1]: the envelope stretch is
+// κ(ξ) = u₀ + ξ·(u_f − u₀), the remaining strength (1 − ξ). Tension drives ξ to the largest
+// stretch reached; a Coulomb excess drives it by the slip beyond the cohesion, Δξ = Δs/s_f with
+// s_f = 2·W_f/C (the cohesion alone would then dissipate W_f). At ξ = 1 the spring passes to
+// state 2 (cracked), logged with the cause that finished it: compression only after that, its
+// shear bounded by friction. A spring whose u_f ≤ u₀ (no softening_opening, or too long for its
+// fracture energy: snap-back) breaks in one step exactly as the paper's law.
+//
+// pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
+// friction bound: the force the integrator applies. pore_spring_fracture_work() is what a spring
+// has dissipated by cracking. The force pass and every output that reports a pore-spring force
+// or energy call these (solver/simulation.cpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -16,34 +35,70 @@
 namespace mdem::solver::laws {
 
 struct PoreSpringResult {
-  double normal;    // N, tension positive (pulls the discs together)
-  double shear;     // new tangential spring force [N]
-  BondState state;  // state after this step
+  double normal;     // N, tension positive (pulls the discs together)
+  double shear;      // new tangential spring force [N]
+  BondState state;   // state after this step
+  double softening;  // ξ after this step (1 once cracked)
 };
 
+// Onset stretch u₀ = (β − 1)·L and full-separation stretch u_f of a spring of rest length L;
+// u_f ≤ u₀ means brittle (no softening branch).
+inline double onset_stretch(const PairParams& p, double rest) { return (p.beta - 1.0) * rest; }
+inline bool softens(const PairParams& p, double rest) { return p.softening_opening > onset_stretch(p, rest); }
+
 // distance: D_ij(t); rest: L_ij; shear_increment: k_s,p·(tangential slip this step);
-// shear: the force carried so far. Pure function: no globals, easy to test alone.
-inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest,
-                                    double shear, double shear_increment, BondState state) {
+// shear, state, softening: the spring's history. Pure function: no globals, easy to test alone.
+inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
+                                    double shear_increment, BondState state, double softening) {
   const double stretch = distance - rest;
-  if (state == BondState::intact) {
+  if (state != BondState::intact) {  // state 2: compression only, shear limited by friction
+    if (stretch >= 0.0) return {0.0, 0.0, state, 1.0};
     const double normal = p.kn_pore * stretch;
-    double fs = shear + shear_increment;
-    if (distance > p.beta * rest) {  // eq. 6: tensile crack; both directions go to state 2
-      return {0.0, 0.0, BondState::cracked_tension};
-    }
-    const double compression = -normal;
-    const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * compression);  // eq. 7
-    if (std::abs(fs) > tau_c) {  // shear crack: the tangential force becomes τ_c
-      fs = std::copysign(tau_c, fs);
-      return {normal, fs, BondState::cracked_shear};
-    }
-    return {normal, fs, BondState::intact};
+    return {normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-normal)), state, 1.0};
   }
-  // State 2: compression only, shear limited by friction.
-  if (stretch >= 0.0) return {0.0, 0.0, state};
-  const double normal = p.kn_pore * stretch;
-  return {normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-normal)), state};
+  double fs = shear + shear_increment;
+  if (!softens(p, rest)) {  // the paper's one-step break
+    const double normal = p.kn_pore * stretch;
+    if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0};  // eq. 6
+    const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * (-normal));      // eq. 7
+    if (std::abs(fs) > tau_c) return {normal, std::copysign(tau_c, fs), BondState::cracked_shear, 1.0};
+    return {normal, fs, BondState::intact, 0.0};
+  }
+  const double u0 = onset_stretch(p, rest), uf = p.softening_opening;
+  double xi = softening;
+  // Tension: eq. 6 is the onset; beyond the envelope the softening follows the stretch.
+  if (stretch > u0 + xi * (uf - u0)) {
+    xi = (stretch - u0) / (uf - u0);
+    if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0};
+  }
+  double normal = p.kn_pore * stretch;
+  if (xi > 0.0 && stretch > 0.0) normal *= u0 * (1.0 - xi) / (u0 + xi * (uf - u0));  // secant to the origin
+  // Shear: eq. 7 with the cohesion that is left; the slip beyond it softens the spring.
+  const double compression = -normal;  // eq. 7's F_n: tension lowers the bound
+  double tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
+  if (std::abs(fs) > tau_c) {
+    const double slip_to_separation = p.cohesion > 0.0 ? p.kn_pore * u0 * uf / p.cohesion : 0.0;  // s_f = 2·W_f/C
+    const double excess = (std::abs(fs) - tau_c) / p.ks_pore;
+    xi = slip_to_separation > 0.0 && p.ks_pore > 0.0 ? xi + excess / slip_to_separation : 1.0;
+    if (xi >= 1.0) return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0};
+    tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
+    fs = std::copysign(tau_c, fs);
+  }
+  return {normal, fs, BondState::intact, xi};
+}
+
+// Elastic energy a spring holds: ½·F_n·(D − L) (secant, so exact on the softening branch too) plus
+// F_s²/(2·k_s,p).
+inline double pore_spring_stored_energy(const PairParams& p, double stretch, double normal, double shear) {
+  return 0.5 * normal * stretch + (p.ks_pore > 0.0 ? 0.5 * shear * shear / p.ks_pore : 0.0);
+}
+
+// Energy a spring of rest length L has dissipated by cracking at softening ξ: ξ·W_f with
+// W_f = ½·k_n,p·u₀·u_f (exact along the tension branch; the shear branch is defined to release
+// W_f over ξ ∈ [0, 1] too). A brittle spring releases what it stored at the onset, ½·k_n,p·u₀².
+inline double pore_spring_fracture_work(const PairParams& p, double rest, double softening) {
+  const double u0 = onset_stretch(p, rest);
+  return softening * 0.5 * p.kn_pore * u0 * (softens(p, rest) ? p.softening_opening : u0);
 }
 
 // What one pore-spring applies this step: its spring (pore_spring) plus the dashpots, which act
@@ -57,8 +112,8 @@ struct PoreSpringForce {
 
 // m: the pair's motion; mred: its reduced mass [kg] (0 without dashpots); h: Δt [s].
 inline PoreSpringForce pore_spring_force(const PairParams& p, const PairMotion& m, double mred, double h, double rest,
-                                         double shear, BondState state) {
-  const PoreSpringResult r = pore_spring(p, m.dist, rest, shear, p.ks_pore * m.vt * h, state);
+                                         double shear, BondState state, double softening) {
+  const PoreSpringResult r = pore_spring(p, m.dist, rest, shear, p.ks_pore * m.vt * h, state, softening);
   double fn = r.normal, fs = r.shear;
   if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || fn != 0.0)) {
     fn += dashpot(p.dashpot_ratio, mred, p.kn_pore, m.vn);
