@@ -13,7 +13,8 @@
 // One history variable per spring, the softening ξ ∈ [0, 1]: the envelope stretch is
 // κ(ξ) = u₀ + ξ·(u_f − u₀), the remaining strength (1 − ξ). Tension drives ξ to the largest
 // stretch reached; a Coulomb excess drives it by the slip beyond the cohesion, Δξ = Δs/s_f with
-// s_f = 2·W_f/C (the cohesion alone would then dissipate W_f). At ξ = 1 the spring passes to
+// s_f = 2·W_f/C (the cohesion alone then dissipates W_f; the tangential spring's elastic energy
+// comes back as it unloads). At ξ = 1 the spring passes to
 // state 2 (cracked), logged with the cause that finished it: compression only after that, its
 // shear bounded by friction. A spring whose u_f ≤ u₀ (no softening_opening, or too long for its
 // fracture energy: snap-back) breaks in one step exactly as the paper's law.
@@ -77,9 +78,13 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
   const double compression = -normal;  // eq. 7's F_n: tension lowers the bound
   double tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
   if (std::abs(fs) > tau_c) {
+    // The slip beyond the cohesion, Δs = (|F_trial| − τ_c(ξ_new))/k_s, softens by Δξ = Δs/s_f;
+    // solved for Δξ: Δξ = excess/(s_f − C/k_s). A spring whose s_f ≤ C/k_s would snap back in
+    // shear (W_f below the ½·C²/k_s it stores at the onset): it breaks at once.
     const double slip_to_separation = p.cohesion > 0.0 ? p.kn_pore * u0 * uf / p.cohesion : 0.0;  // s_f = 2·W_f/C
-    const double excess = (std::abs(fs) - tau_c) / p.ks_pore;
-    xi = slip_to_separation > 0.0 && p.ks_pore > 0.0 ? xi + excess / slip_to_separation : 1.0;
+    const double softening_slip = p.ks_pore > 0.0 ? slip_to_separation - p.cohesion / p.ks_pore : 0.0;
+    const double excess = p.ks_pore > 0.0 ? (std::abs(fs) - tau_c) / p.ks_pore : 0.0;
+    xi = softening_slip > 0.0 ? xi + excess / softening_slip : 1.0;
     if (xi >= 1.0) return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0};
     tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
     fs = std::copysign(tau_c, fs);
