@@ -66,6 +66,11 @@ void summary(std::ostream& o, const calibrate::Calibration& c, int threads, cons
               m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
   else
     o << line("  strain at peak              -       %7.3f ± %.3f ‰\n", m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
+  if (mix.fracture_energy > 0.0)
+    o << line("  fracture energy       %7.1f J/m2  %7.1f ± %.1f J/m2", mix.fracture_energy, m.fracture_energy.mean,
+              m.fracture_energy.std)
+      << rel(m.fracture_energy.mean, mix.fracture_energy)
+      << (mix.fracture_energy_from_fib ? "   (target: fib MC2010 73·f_cm^0.18)" : "") << "\n";
   for (const calibrate::RatioRange& r : c.ratio_ranges)
     o << line("  f'c/f_t at alpha %.2f: %.1f", r.alpha, r.low) << line(" (C/(kn(beta-1)d) = %.3g) to %.1f", r.kappa_low, r.high)
       << line(" (%.3g)\n", r.kappa_high);
@@ -74,6 +79,7 @@ void summary(std::ostream& o, const calibrate::Calibration& c, int threads, cons
               m.tensile_strength.mean > 0 ? m.compressive_strength.mean / m.tensile_strength.mean : 0.0);
   const solver::Material& x = c.material;
   o << line("  micro: alpha %.3g, beta - 1 = %.4g, cohesion %.4g N", x.alpha, x.beta - 1.0, x.cohesion)
+    << line(", softening_opening %.4g m (crack factor %.3g)", x.softening_opening, c.crack_factor)
     << line(", kn_pore %.4g N/m, ks_pore %.4g N/m", x.kn_pore, x.ks_pore)
     << line(", kn_contact %.4g N/m, ks_contact %.4g N/m\n", x.kn_contact, x.ks_contact);
   o << "  fit: " << c.algorithm << line(", %.0f NLopt evaluations", c.fit_evaluations)

@@ -39,17 +39,20 @@ MaterialProperties read_properties(const Node& n, bool measured) {
   if (!n.is_map()) n.fail("expected a map of properties");
   if (measured)
     n.allow_only({"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength", "strain_at_peak",
-                  "youngs_modulus_std", "poisson_ratio_std", "compressive_strength_std", "tensile_strength_std",
-                  "strain_at_peak_std", "tensile_modulus"});
+                  "fracture_energy", "youngs_modulus_std", "poisson_ratio_std", "compressive_strength_std",
+                  "tensile_strength_std", "strain_at_peak_std", "fracture_energy_std", "tensile_modulus"});
   else
-    n.allow_only({"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength", "strain_at_peak"});
+    n.allow_only({"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength", "strain_at_peak",
+                  "fracture_energy"});
   MaterialProperties p;
   p.youngs_modulus = n["youngs_modulus"].quantity_positive(D::pressure);
   p.poisson_ratio = n["poisson_ratio"].range(-1.0, 0.5, true, true);
   p.compressive_strength = n["compressive_strength"].quantity_non_negative(D::pressure);
   p.tensile_strength = n["tensile_strength"].quantity_non_negative(D::pressure);
   if (auto v = n.optional("strain_at_peak")) p.strain_at_peak = v->quantity_non_negative(D::dimensionless);
+  if (auto v = n.optional("fracture_energy")) p.fracture_energy = v->quantity_non_negative(D::energy_per_area);
   if (measured) {
+    if (auto v = n.optional("fracture_energy_std")) p.fracture_energy_std = v->quantity_non_negative(D::energy_per_area);
     if (auto v = n.optional("youngs_modulus_std")) p.youngs_modulus_std = v->quantity_non_negative(D::pressure);
     if (auto v = n.optional("poisson_ratio_std")) p.poisson_ratio_std = v->non_negative();
     if (auto v = n.optional("compressive_strength_std")) p.compressive_strength_std = v->quantity_non_negative(D::pressure);
@@ -68,7 +71,9 @@ void write_properties(std::ostream& out, const char* block, const MaterialProper
       << (p.compressive_strength > 0.0 ? "" : "   # not a target: tension only") << "\n"
       << "  tensile_strength: " << num(p.tensile_strength) << " Pa\n";
   if (p.strain_at_peak > 0.0) out << "  strain_at_peak: " << num(p.strain_at_peak) << "\n";
+  if (p.fracture_energy > 0.0) out << "  fracture_energy: " << num(p.fracture_energy) << " J/m2\n";
   if (measured) {
+    if (p.fracture_energy > 0.0) out << "  fracture_energy_std: " << num(p.fracture_energy_std) << " J/m2\n";
     out << "  youngs_modulus_std: " << num(p.youngs_modulus_std) << " Pa\n"
         << "  poisson_ratio_std: " << num(p.poisson_ratio_std) << "\n"
         << "  compressive_strength_std: " << num(p.compressive_strength_std) << " Pa\n"
@@ -90,6 +95,8 @@ MaterialProperties properties_of(const calibrate::Measured& m) {
   p.tensile_strength_std = m.tensile_strength.std;
   p.strain_at_peak = m.strain_at_peak.mean;
   p.strain_at_peak_std = m.strain_at_peak.std;
+  p.fracture_energy = m.fracture_energy.mean;
+  p.fracture_energy_std = m.fracture_energy.std;
   p.tensile_modulus = m.tensile_modulus.mean;
   return p;
 }
@@ -98,7 +105,7 @@ MaterialProperties properties_of(const calibrate::Measured& m) {
 
 solver::Material read_micro(const Node& micro, bool all_required) {
   micro.allow_only({"density", "packing_fraction", "kn_contact", "ks_contact", "kn_pore", "ks_pore", "alpha", "beta",
-                    "cohesion", "pore_friction", "contact_friction", "dashpot_ratio"});
+                    "cohesion", "softening_opening", "pore_friction", "contact_friction", "dashpot_ratio"});
   solver::Material mat;
   // Keys a calibration always writes; inline materials may leave them at solver::Material's defaults.
   auto strength = [&](const char* key) -> std::optional<Node> {
@@ -113,6 +120,7 @@ solver::Material read_micro(const Node& micro, bool all_required) {
   if (auto v = strength("alpha")) mat.alpha = v->range(1.0, 3.0, false, false);
   if (auto v = strength("beta")) mat.beta = v->range(1.0, 10.0, true, false);
   if (auto v = strength("cohesion")) mat.cohesion = v->quantity_non_negative(D::force);
+  if (auto v = micro.optional("softening_opening")) mat.softening_opening = v->quantity_non_negative(D::length);
   if (auto v = strength("pore_friction")) mat.pore_friction = v->non_negative();
   if (auto v = strength("contact_friction")) mat.contact_friction = v->non_negative();
   if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
@@ -150,7 +158,7 @@ MaterialFile load_material_file(const std::string& path) {
 
   if (auto d = root.optional("derivation")) {
     d->allow_only({"vp", "vs", "bond_density", "pore_share", "shear_ratio", "stiffness_scale", "strain_limit",
-                   "cohesion_ratio"});
+                   "cohesion_ratio", "crack_factor"});
     Derivation r;
     r.vp = (*d)["vp"].quantity_positive(D::velocity);
     r.vs = (*d)["vs"].quantity_positive(D::velocity);
@@ -160,6 +168,7 @@ MaterialFile load_material_file(const std::string& path) {
     r.stiffness_scale = (*d)["stiffness_scale"].positive();
     r.strain_limit = (*d)["strain_limit"].positive();
     r.cohesion_ratio = (*d)["cohesion_ratio"].non_negative();
+    if (auto v = d->optional("crack_factor")) r.crack_factor = v->non_negative();
     m.derivation = r;
   }
   if (auto t = root.optional("target")) m.target = read_properties(*t, false);
@@ -212,6 +221,7 @@ void write_material_file(const std::string& path, const MaterialFile& m) {
       << "  alpha: " << num(x.alpha) << "\n"
       << "  beta: " << num(x.beta) << "\n"
       << "  cohesion: " << num(x.cohesion) << " N\n"
+      << "  softening_opening: " << num(x.softening_opening) << " m\n"
       << "  pore_friction: " << num(x.pore_friction) << "\n"
       << "  contact_friction: " << num(x.contact_friction) << "\n"
       << "  dashpot_ratio: " << num(x.dashpot_ratio) << "\n";
@@ -238,6 +248,7 @@ void write_material_file(const std::string& path, const MaterialFile& m) {
         << "  stiffness_scale: " << num(d.stiffness_scale) << "\n"
         << "  strain_limit: " << num(d.strain_limit) << "\n"
         << "  cohesion_ratio: " << num(d.cohesion_ratio) << "\n";
+    if (d.crack_factor > 0.0) out << "  crack_factor: " << num(d.crack_factor) << "\n";
   }
   if (m.target) write_properties(out, "target", *m.target, false);
   if (m.measured) write_properties(out, "measured", *m.measured, true);
@@ -317,6 +328,8 @@ solver::Material material_for(const MaterialFile& m, double thickness, double me
     in.pore_share = m.derivation->pore_share;
     in.strain_limit = m.derivation->strain_limit;
     in.cohesion_ratio = m.derivation->cohesion_ratio;
+    in.fracture_energy = m.target->fracture_energy;
+    in.crack_factor = m.derivation->crack_factor > 0.0 ? m.derivation->crack_factor : 1.0;
     in.alpha = m.micro.alpha;
     in.pore_friction = m.micro.pore_friction;
     in.contact_friction = m.micro.contact_friction;
@@ -360,6 +373,7 @@ MaterialFile material_file_from(const calibrate::Calibration& c, const Calibrati
   d.stiffness_scale = c.elastic.stiffness_scale;
   d.strain_limit = c.strain_limit;
   d.cohesion_ratio = c.cohesion_ratio;
+  d.crack_factor = c.material.softening_opening > 0.0 ? c.crack_factor : 0.0;
   m.derivation = d;
   MaterialProperties t;
   t.youngs_modulus = c.mix.youngs_modulus;
@@ -367,6 +381,7 @@ MaterialFile material_file_from(const calibrate::Calibration& c, const Calibrati
   t.compressive_strength = c.mix.compressive_strength;
   t.tensile_strength = c.mix.tensile_strength;
   t.strain_at_peak = c.mix.strain_at_peak;
+  t.fracture_energy = c.mix.fracture_energy;
   m.target = t;
   m.measured = properties_of(c.measured);
   if (c.tension_only) {

@@ -17,6 +17,7 @@ struct MaterialProperties {
   double youngs_modulus_std = 0.0, poisson_ratio_std = 0.0, compressive_strength_std = 0.0,
          tensile_strength_std = 0.0;
   double strain_at_peak_std = 0.0;
+  double fracture_energy = 0.0, fracture_energy_std = 0.0;  // G_f [J/m²] (0: not given / not measured)
   double tensile_modulus = 0.0;  // measured only: secant E of the tension test (0: not measured)
 };
 
@@ -44,6 +45,7 @@ struct Derivation {
   double stiffness_scale = 0.0;      // on the wave-speed springs
   double strain_limit = 0.0;         // β − 1
   double cohesion_ratio = 0.0;       // C / (k_n,p (β − 1) d)
+  double crack_factor = 0.0;         // a of calibrate::softening_opening (0: no softening)
 };
 
 struct MaterialFile {

@@ -83,7 +83,7 @@ void read_model(const Node& m, calibrate::Mix& mix) {
 calibrate::Mix read_mix(const Node& root) {
   if (!root.is_map()) root.fail("expected a map of mix properties (docs/input-format.md, \"mix.yaml\")");
   root.allow_only({"mix", "youngs_modulus", "poisson_ratio", "density", "compressive_strength", "tensile_strength",
-                   "yield_strength", "strain_at_peak", "gravel", "specimen", "seeds", "plane", "model", "priority"});
+                   "yield_strength", "strain_at_peak", "fracture_energy", "gravel", "specimen", "seeds", "plane", "model", "priority"});
   calibrate::Mix mix;
   mix.name = root.has("mix") ? root["mix"].text() : "";
   mix.youngs_modulus = root["youngs_modulus"].quantity_positive(D::pressure);
@@ -122,6 +122,14 @@ calibrate::Mix read_mix(const Node& root) {
       mix.tensile_strength = calibrate::eurocode_tensile_strength(mix.compressive_strength);
       mix.tensile_from_eurocode = true;
     }
+  }
+  // Softening pore-springs: the mix's G_f, else fib Model Code 2010 for concrete; steel (tension
+  // only) and `fracture_energy: 0 J/m2` keep the paper's one-step break.
+  if (auto v = root.optional("fracture_energy")) {
+    mix.fracture_energy = v->quantity_non_negative(D::energy_per_area);
+  } else if (mix.compressive_strength > 0.0) {
+    mix.fracture_energy = calibrate::fib_fracture_energy(mix.compressive_strength);
+    mix.fracture_energy_from_fib = true;
   }
   if (auto v = root.optional("strain_at_peak")) {
     mix.strain_at_peak = v->quantity(D::dimensionless);

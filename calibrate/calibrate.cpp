@@ -35,6 +35,8 @@ double eurocode_tensile_strength(double fc) {
   return 0.30 * std::pow(fck_mpa, 2.0 / 3.0) * 1e6;
 }
 
+double fib_fracture_energy(double fc) { return 73.0 * std::pow(std::max(0.0, fc / 1e6), 0.18); }
+
 Stats stats(const std::vector<double>& v) {
   Stats s;
   if (v.empty()) return s;
@@ -149,6 +151,7 @@ struct Point {
   double shear_ratio = 0.2;  // ks / kn
   double strain_limit = 1e-4;
   double kappa = 1.0;        // C / (k_n,p (β − 1) d)
+  double crack_factor = 1.0; // a of softening_opening (fracture energy)
 };
 
 // Strengths scaled to the target modulus (see the design note at the top).
@@ -210,6 +213,7 @@ class Calibrator {
   void choose_alpha(Point& p, ElasticStage& st, Probe& lo, Probe& hi);
   void fit_ratio(const Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev);
   void fit_tension_only(const Point& start, Point& final_point, Evaluation& ev);
+  void fit_fracture_energy(Point& p, Evaluation& ev);
   void finish(const Point& final_point, const Evaluation& ev, const ElasticStage& st);
 
   const Mix& mix_;
@@ -255,6 +259,7 @@ solver::Material Calibrator::material_at(const Point& p) const {
   in.strain_limit = p.strain_limit;
   in.cohesion_ratio = p.kappa;
   in.alpha = p.alpha;
+  in.crack_factor = p.crack_factor;
   return material_from_elastic(in);
 }
 
@@ -482,6 +487,45 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
   }
 }
 
+// Stage 5: the fracture energy. Tension tests run on into their softening tail give the work of
+// fracture G_f per ligament area; the crack factor a scales u_f, and G_f with it (each spring
+// releases a·π·G_f·t·L/(2S) whatever β, so G_f follows a alone to first order). The strengths move
+// a little with the softening, so β − 1 and the scale are put back after each change of a.
+void Calibrator::fit_fracture_energy(Point& p, Evaluation& ev) {
+  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy) return;
+  for (int round = 0; round < 3; ++round) {
+    const solver::Material m = material_at(p);
+    const FractureEnergy fe = measure_fracture_energy(specimens_, m, mix_, options_);
+    simulations_ += static_cast<int>(fe.tests.size());
+    if (fe.reached == 0) {
+      say("fracture energy: no tension test reached its tail (2% of the peak) within the strain limit; G_f not measured");
+      return;
+    }
+    const Stats G = fe.energy;
+    const int reached = fe.reached;
+    const auto& tails = fe.tests;
+    ev.measured.fracture_energy = G;
+    const double err = G.mean / mix_.fracture_energy - 1.0;
+    say("fracture energy " + std::to_string(round + 1) + ": crack factor " + fmt("%.3f", p.crack_factor) + ", u_f " +
+        fmt("%.3g um", m.softening_opening * 1e6) + " -> G_f " + fmt("%.1f J/m2", G.mean) + " (" + pct(err) +
+        ", target " + fmt("%.1f", mix_.fracture_energy) + ", " + std::to_string(reached) + " of " +
+        std::to_string(tails.size()) + " seeds)");
+    if (std::abs(err) <= options_.fracture_energy_tolerance || round == 2) return;
+    p.crack_factor *= std::clamp(mix_.fracture_energy / G.mean, 0.25, 4.0);
+    for (int pass = 0; pass < 3; ++pass) {
+      const Predicted pr = strength(p, &ev);
+      const auto [rc, rt, rE] = relative_errors(ev.measured);
+      say("  strengths at crack factor " + fmt("%.3f", p.crack_factor) + ": f'c " +
+          mpa(ev.measured.compressive_strength.mean) + " (" + pct(rc) + "), f_t " +
+          mpa(ev.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " + gpa(ev.measured.youngs_modulus.mean) +
+          " (" + pct(rE) + ")");
+      if (misfit(ev.measured) <= 2.0 / 3.0) break;
+      p.strain_limit *= strain_factor(pr);
+      if (pr.factor > 0.0) p.scale *= pr.factor;
+    }
+  }
+}
+
 // Tension only (steel): κ high (bonds break in tension), β − 1 and the scale by fixed-point
 // iteration on f_t and E.
 void Calibrator::fit_tension_only(const Point& start, Point& final_point, Evaluation& ev) {
@@ -515,6 +559,7 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
   out_.material = material_at(final_point);
   out_.strain_limit = final_point.strain_limit;
   out_.cohesion_ratio = final_point.kappa;
+  out_.crack_factor = final_point.crack_factor;
   out_.elastic = st;
   out_.elastic.stiffness_scale = final_point.scale;
   out_.tests = ev.tests;
@@ -574,6 +619,16 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
     out_.note = o.str();
   }
   if (!rate_note.empty()) out_.note += (out_.note.empty() ? "" : "; ") + rate_note;
+  const Stats& G = out_.measured.fracture_energy;
+  if (mix_.fracture_energy > 0.0 && options_.fit_fracture_energy) {
+    const double eG = G.mean > 0.0 ? G.mean / mix_.fracture_energy - 1.0 : -1.0;
+    if (!(std::abs(eG) <= options_.fracture_energy_tolerance)) {
+      out_.reached = false;
+      out_.note += (out_.note.empty() ? "" : "; ") +
+                   (G.mean > 0.0 ? "G_f " + fmt("%.1f J/m2", G.mean) + " (" + pct(eG) + ") is outside its tolerance"
+                                 : std::string("G_f was not measured"));
+    }
+  }
   if (!out_.note.empty()) say(out_.note);
 }
 
@@ -592,6 +647,7 @@ Calibration Calibrator::run() {
     Probe lo, hi;
     choose_alpha(start, stage, lo, hi);
     fit_ratio(start, lo, hi, final_point, ev);
+    fit_fracture_energy(final_point, ev);
   }
   finish(final_point, ev, stage);
   out_.evaluations = evaluations_;
@@ -629,6 +685,30 @@ Evaluation evaluate(const std::vector<LabSpecimen>& specimens, const solver::Mat
   return e;
 }
 
+FractureEnergy measure_fracture_energy(const std::vector<LabSpecimen>& specimens, const solver::Material& material,
+                                       const Mix& mix, const CalibrationOptions& options) {
+  const SheetElasticity sheet = target_sheet(mix);
+  const double vbar = std::sqrt(sheet.youngs_modulus / mix.density);
+  const double eps_t = mix.tensile_strength / sheet.youngs_modulus;
+  FractureEnergy out;
+  out.tests.resize(specimens.size());
+  parallel_for(static_cast<int64_t>(specimens.size()), options.threads, [&](int64_t k) {
+    const auto i = static_cast<std::size_t>(k);
+    LabSettings ls;
+    ls.strain_rate = quasi_static_strain_rate(eps_t, specimens[i].height, vbar, options.transits_tension);
+    ls.sample_strain = eps_t / 500.0;
+    ls.tail_fraction = 0.02;
+    ls.max_strain = 10.0 * eps_t + 20.0 * material.softening_opening / specimens[i].height;
+    out.tests[i] = run_or_recall(options.journal, specimens[i], material, LabTestKind::tension, ls);
+  });
+  std::vector<double> g;
+  for (const LabResult& r : out.tests)
+    if (r.tail_reached) g.push_back(r.fracture_energy);
+  out.reached = static_cast<int>(g.size());
+  if (!g.empty()) out.energy = stats(g);
+  return out;
+}
+
 std::vector<LabSpecimen> make_specimens(const Mix& mix, int threads) {
   std::vector<LabSpecimen> out(mix.seeds.size());
   parallel_for(static_cast<int64_t>(mix.seeds.size()), threads, [&](int64_t k) {
@@ -660,6 +740,7 @@ ElasticInput calibration_input(const Mix& mix, const std::vector<LabSpecimen>& s
   in.pore_friction = mix.pore_friction;
   in.contact_friction = mix.contact_friction;
   in.dashpot_ratio = mix.dashpot_ratio;
+  in.fracture_energy = mix.fracture_energy;
   return in;
 }
 

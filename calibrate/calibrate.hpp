@@ -34,6 +34,10 @@ struct Mix {
   double tensile_strength = 0.0;      // f_t [Pa]
   bool tensile_from_eurocode = false; // f_t was defaulted to f_ctm = 0.30·(f'c − 8 MPa)^(2/3)
   double strain_at_peak = 0.0;        // optional target (reported against, not fitted) [-]
+  // G_f [J/m²] of the softening pore-springs (0: the paper's one-step break); fitted to the
+  // tension test's tail. fib Model Code 2010 when the mix does not give it.
+  double fracture_energy = 0.0;
+  bool fracture_energy_from_fib = false;
   SpecimenGeometry specimen;          // virtual specimen and gravel sizes
   std::vector<uint64_t> seeds = {1, 2, 3, 4, 5};
   PlaneMode plane = PlaneMode::plane_stress;
@@ -48,6 +52,9 @@ struct Mix {
   double dashpot_ratio = 0.5;
   Priority priority = Priority::both;
 };
+
+// fib Model Code 2010 eq. 5.1-9: G_F = 73·f_cm^0.18 N/m, f_cm in MPa [J/m²].
+double fib_fracture_energy(double compressive_strength);
 
 // Eurocode 2 table 3.1 mean tensile strength from the mean compressive strength:
 // f_ctm = 0.30·f_ck^(2/3) with f_ck = f_cm − 8 MPa (classes up to C50/60) [Pa].
@@ -65,6 +72,10 @@ struct CalibrationOptions {
   double transits_tension = 80.0;
   double transits_elastic = 40.0;    // elastic stage (no cracking, rate hardly matters)
   bool rate_check = true;            // re-run every seed at half the rate and report the peak change
+  // Fit the crack factor so that the tension tests' work of fracture is the mix's G_f within
+  // this tolerance (up to 3 rounds of tail tests); off: u_f from G_f with factor 1, not measured.
+  bool fit_fracture_energy = true;
+  double fracture_energy_tolerance = 0.10;
   double start_cohesion_ratio = 0.0; // NLopt's start for κ; 0: interpolated between the probes
   std::function<void(const std::string&)> progress;  // one line per stage / evaluation
   // Finished virtual tests are journalled here and recalled on a rerun (journal.hpp); may be null.
@@ -84,6 +95,7 @@ struct SeedTests {
 struct Measured {
   Stats youngs_modulus, poisson_ratio, compressive_strength, tensile_strength, strain_at_peak;
   Stats tensile_modulus;  // secant E of the tension test (contacts do not act in tension)
+  Stats fracture_energy;  // work of fracture of the tension tests run to their tail (0: not measured)
 };
 
 struct ElasticStage {
@@ -113,6 +125,7 @@ struct Calibration {
   double packing_fraction = 0.0;
   double strain_limit = 0.0;        // β − 1
   double cohesion_ratio = 0.0;      // C / (k_n,p (β − 1) d)
+  double crack_factor = 1.0;        // a of calibrate::softening_opening
   ElasticStage elastic;
   std::vector<RatioRange> ratio_ranges;
   Measured measured;
@@ -145,6 +158,17 @@ struct Evaluation {
 };
 Evaluation evaluate(const std::vector<LabSpecimen>& specimens, const solver::Material& material, const Mix& mix,
                     const CalibrationOptions& options, double rate_factor = 1.0);
+
+// Tension tests run on into their softening tail (to 2% of the peak) on every specimen, at the
+// rate of evaluate()'s: each one's work of fracture per ligament area (LabResult::
+// fracture_energy) and the stats over those that reached the tail (docs/calibration.md).
+struct FractureEnergy {
+  Stats energy;  // [J/m²]; mean 0 when no test reached its tail
+  int reached = 0;
+  std::vector<LabResult> tests;
+};
+FractureEnergy measure_fracture_energy(const std::vector<LabSpecimen>& specimens, const solver::Material& material,
+                                       const Mix& mix, const CalibrationOptions& options);
 
 // The virtual specimens of a mix, one per seed (in parallel).
 std::vector<LabSpecimen> make_specimens(const Mix& mix, int threads = 1);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -123,6 +124,8 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log)
   m.pore_friction = in.pore_friction;
   m.contact_friction = in.contact_friction;
   m.dashpot_ratio = in.dashpot_ratio;
+  m.softening_opening = softening_opening(in.fracture_energy, in.crack_factor, in.thickness, in.bond_density,
+                                          m.kn_pore, in.strain_limit);
   if (log) {
     std::ostringstream o;
     if (in.shear_ratio > 0.0) o << "shear ratio ks/kn set to " << in.shear_ratio << " (refined by virtual tests)\n";
@@ -133,9 +136,18 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log)
       << " N/m, ks_contact = " << m.ks_contact << " N/m\n"
       << "beta = " << m.beta << ", cohesion = " << m.cohesion << " N, alpha = " << m.alpha
       << ", disc density rho/phi = " << in.density / in.packing_fraction << " kg/m3\n";
+    if (m.softening_opening > 0.0)
+      o << "fracture energy " << in.fracture_energy << " J/m2 (crack factor " << in.crack_factor
+        << "): softening_opening u_f = " << m.softening_opening << " m\n";
     *log = o.str();
   }
   return m;
+}
+
+double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
+                         double kn_pore, double strain_limit) {
+  if (!(fracture_energy > 0.0) || !(bond_density > 0.0) || !(kn_pore > 0.0) || !(strain_limit > 0.0)) return 0.0;
+  return crack_factor * std::numbers::pi * fracture_energy * thickness / (bond_density * kn_pore * strain_limit);
 }
 
 double cohesion_ratio(const solver::Material& m, double d) {

@@ -99,6 +99,11 @@ struct ElasticInput {
   double strain_limit = 1.45e-4;  // β − 1 of eq. 6
   double cohesion_ratio = 3.2;    // C / (k_n,p (β − 1) d)
   double alpha = 1.5;             // bonding range of eq. 3
+  // Fracture energy G_f [J/m²] (0: the paper's one-step break) and the crack-band factor a on
+  // it: u_f = a·π·G_f·t / (S·k_n,p·(β − 1)) (docs/calibration.md, "Fracture energy"), so that a
+  // straight crack through a network of bond density S releases a·G_f per unit area.
+  double fracture_energy = 0.0;
+  double crack_factor = 1.0;
   double pore_friction = 0.5;     // μ of eq. 7
   double contact_friction = 0.5;  // μ_c of element springs
   double dashpot_ratio = 0.5;     // dashpots on every spring, fraction of critical
@@ -107,6 +112,14 @@ struct ElasticInput {
 // The derived micro-parameters; what was derived is also returned as text (one line per value,
 // MercuryDPM-style), for logs and docs.
 solver::Material material_from_elastic(const ElasticInput& in, std::string* log = nullptr);
+
+// The full-separation stretch u_f of a pore-spring (Material::softening_opening) that makes a
+// straight crack through a network of pore-spring bond density S release crack_factor·G_f per
+// unit area: a spring of length L is cut by a crack of length ℓ with probability ℓ·L·|cos θ|/A,
+// so springs that each release W = π·G_f·t·L/(2S) release G_f·t·ℓ on average (⟨|cos θ|⟩ = 2/π,
+// S = ΣL²/A); W = ½·k_n,p·(β − 1)·L·u_f gives u_f, the same for every L (crack band).
+double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
+                         double kn_pore, double strain_limit);
 
 // The cohesion ratio of a material: C / (k_n,p (β − 1) d).
 double cohesion_ratio(const solver::Material& m, double mean_diameter);

@@ -10,13 +10,15 @@
 #include <vector>
 
 #include "mdem/hash.hpp"
+#include "mdem/physics_version.hpp"
 
 namespace mdem::calibrate {
 
 namespace {
 
-// The last byte is the format: '1' FNV-1a checksums, '2' XXH3-64 checksums and keys.
-constexpr char kMagic[8] = {'M', 'D', 'E', 'M', 'J', 'R', 'N', '2'};
+// The last byte is the format: '1' FNV-1a checksums, '2' XXH3-64 checksums and keys, '3' the
+// fracture energy of a test's tail; keys include the physics version.
+constexpr char kMagic[8] = {'M', 'D', 'E', 'M', 'J', 'R', 'N', '3'};
 
 class Writer {
  public:
@@ -80,6 +82,7 @@ void fields(IO& io, R& r) {
   io.value(r.kind); io.value(r.peak_stress); io.value(r.strain_at_peak); io.value(r.youngs_modulus);
   io.value(r.poisson_ratio); io.value(r.peak_passed); io.value(r.steps); io.value(r.dt); io.value(r.discs);
   io.value(r.bonds); io.value(r.cracks_tension); io.value(r.cracks_shear); io.value(r.wall_time);
+  io.value(r.tail_reached); io.value(r.fracture_energy);
   io.text(r.failure);
   io.array(r.curve.time); io.array(r.curve.strain); io.array(r.curve.gauge_strain); io.array(r.curve.stress);
   io.array(r.curve.lateral_strain); io.array(r.curve.cracks_tension); io.array(r.curve.cracks_shear);
@@ -145,14 +148,16 @@ LabJournal::~LabJournal() {
 
 uint64_t LabJournal::key(const LabSpecimen& s, const solver::Material& m, LabTestKind kind, const LabSettings& ls) {
   Hasher h;
+  h.value(kPhysicsVersion);
   const solver::Assembly& a = s.assembly;
   h.value(a.thickness); h.array(a.x); h.array(a.z); h.array(a.radius); h.array(a.division); h.array(a.support);
   h.value(s.width); h.value(s.height);
   for (double v : {m.density, m.packing_fraction, m.kn_contact, m.ks_contact, m.kn_pore, m.ks_pore, m.alpha, m.beta,
-                   m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio})
+                   m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening})
     h.value(v);
   h.value(kind);
-  for (double v : {ls.strain_rate, ls.sample_strain, ls.max_strain, ls.stop_fraction, ls.stop_strain, ls.dashpot_ratio})
+  for (double v : {ls.strain_rate, ls.sample_strain, ls.max_strain, ls.stop_fraction, ls.stop_strain, ls.dashpot_ratio,
+                   ls.tail_fraction})
     h.value(v);
   return h.digest();  // ls.threads is left out: results do not depend on it
 }

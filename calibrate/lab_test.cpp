@@ -204,11 +204,21 @@ LabResult run_lab_test(const LabSpecimen& lab, const solver::Material& material,
     const bool beyond = peak_strain > 0.0 && r.curve.strain.back() > ls.stop_strain * peak_strain && stress < peak;
     if (peak > 0.0 && r.curve.stress.size() > 10 && (dropped || beyond)) {
       r.peak_passed = true;
-      break;
+      if (!(ls.tail_fraction > 0.0)) break;
+      if (stress < ls.tail_fraction * peak) {
+        r.tail_reached = true;
+        break;
+      }
     }
   }
   r.steps = sim.steps();
   analyse_curve(r);
+  if (r.tail_reached) {
+    double work = 0.0;  // ∫σ dε, trapezoids; × the free length: per ligament area
+    for (std::size_t k = 1; k < r.curve.strain.size(); ++k)
+      work += 0.5 * (r.curve.stress[k] + r.curve.stress[k - 1]) * (r.curve.strain[k] - r.curve.strain[k - 1]);
+    r.fracture_energy = work * height;
+  }
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

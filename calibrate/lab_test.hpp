@@ -52,6 +52,9 @@ struct LabSettings {
   double stop_fraction = 0.8;    // stop once past the peak and the stress falls below this × peak
   double stop_strain = 2.0;      // ... or once the strain exceeds this × the strain at the peak so far
   double dashpot_ratio = 0.0;    // at least this dashpot ratio during the test (the material's if larger)
+  // > 0: after the peak, go on until the stress falls below this × peak (the softening tail,
+  // for the fracture energy) instead of stopping at stop_fraction / stop_strain.
+  double tail_fraction = 0.0;
   int threads = 1;               // solver threads per test (1 when tests run in parallel)
 };
 
@@ -77,6 +80,11 @@ struct LabResult {
   double youngs_modulus = 0.0;
   double poisson_ratio = 0.0;      // Δ lateral / Δ gauge strain over the same range (sheet)
   bool peak_passed = false;        // the stress fell below stop_fraction × peak, or the strain passed stop_strain × ε_peak
+  // With LabSettings::tail_fraction: the stress fell below it × peak, and the work of fracture
+  // per ligament area, G_f = ∫σ dΔ over the whole curve (RILEM TC 50-FMC: the area under the
+  // load–displacement curve over the ligament; Δ = platen displacement) [J/m²]; 0 otherwise.
+  bool tail_reached = false;
+  double fracture_energy = 0.0;
   int64_t steps = 0;
   double dt = 0.0;
   int64_t discs = 0, bonds = 0;

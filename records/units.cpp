@@ -75,6 +75,8 @@ constexpr std::array kUnits{
     Unit{"rad", Dimension::angle, 1, 1},
     Unit{"deg", Dimension::angle, pi, 180},
     Unit{"kg/m2", Dimension::area_density, 1, 1},
+    Unit{"J/m2", Dimension::energy_per_area, 1, 1},
+    Unit{"kJ/m2", Dimension::energy_per_area, 1000, 1},
 };
 
 std::string_view example(Dimension d) {
@@ -92,6 +94,7 @@ std::string_view example(Dimension d) {
     case Dimension::frequency: return "2 Hz";
     case Dimension::angle: return "30 deg";
     case Dimension::area_density: return "240 kg/m2";
+    case Dimension::energy_per_area: return "140 J/m2";
   }
   return "";
 }
@@ -158,6 +161,7 @@ std::string_view dimension_name(Dimension d) {
     case Dimension::frequency: return "a frequency";
     case Dimension::angle: return "an angle";
     case Dimension::area_density: return "a mass per area";
+    case Dimension::energy_per_area: return "an energy per area";
   }
   return "a quantity";
 }

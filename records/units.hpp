@@ -27,6 +27,7 @@ enum class Dimension {
   frequency,      // [Hz]
   angle,          // [rad]
   area_density,   // [kg/m²]
+  energy_per_area,  // [J/m²] = [N/m]: fracture energy (the spelling N/m is a stiffness's)
 };
 
 // A value the user wrote is not a quantity of the expected dimension. The message is the

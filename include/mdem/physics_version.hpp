@@ -1,0 +1,11 @@
+// The version of the physics: change it whenever a law in solver/laws (or what the calibration
+// derives from a mix) changes, so that cached calibrations and calibration journals made with the
+// old laws are not reused (app material cache, calibrate/journal.cpp).
+#pragma once
+
+namespace mdem {
+
+// 1: the paper's one-step pore-spring break; 2: softening pore-springs regularised by G_f.
+inline constexpr int kPhysicsVersion = 2;
+
+}  // namespace mdem
