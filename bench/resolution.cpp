@@ -31,8 +31,8 @@
 #include "app/run_command.hpp"
 #include "calibrate/calibrate.hpp"
 #include "mdem/input_error.hpp"
-#include "reports/damage.hpp"
-#include "reports/run_file.hpp"
+#include "reports/report.hpp"
+#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 using namespace mdem;
@@ -111,12 +111,18 @@ void pier_rows(const std::string& scenario, const std::vector<double>& sizes_mm,
       throw;
     }
     fs::remove(tmp);
-    const reports::RunFile run(h5.string());
-    const reports::RunSummary s = reports::summarize(run);
-    const std::vector<double> fw = run.has_series("fracture_work") ? run.series("fracture_work") : std::vector<double>{};
-    std::printf("pier,%g,%zu,,,,,,,,,%.4g,%.4g,%.4g,%zu,%s,%d,%.1f\n", size, s.particles,
-                s.peak_base_shear.value_or(0.0) / 1e3, s.max_drift.value_or(0.0) * 100.0, fw.empty() ? 0.0 : fw.back(),
-                s.cracks_tension + s.cracks_shear, reports::to_string(s.state), status, seconds_since(t0));
+    // What a user reads: the report's summary.json.
+    const fs::path report = out_dir / ("report-" + std::to_string(static_cast<int>(size)) + "mm");
+    reports::ReportOptions ro;
+    ro.pdf = false;
+    ro.animation = false;
+    reports::generate_report({h5.string()}, report.string(), ro);
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(report / "summary.json"));
+    auto number = [&](const char* key) { return s[key].is_number() ? s[key].get<double>() : 0.0; };
+    std::printf("pier,%g,%lld,,,,,,,,,%.4g,%.4g,%.4g,%lld,%s,%d,%.1f\n", size, s["particles"].get<long long>(),
+                number("peak_base_shear") / 1e3, number("max_drift") * 100.0, number("fracture_work"),
+                s["cracks"]["total"].get<long long>(), s["damage_state"].get<std::string>().c_str(), status,
+                seconds_since(t0));
     std::fflush(stdout);
   }
 }

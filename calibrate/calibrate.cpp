@@ -211,9 +211,13 @@ class Calibrator {
     Predicted pred;
   };
   void choose_alpha(Point& p, ElasticStage& st, Probe& lo, Probe& hi);
-  void fit_ratio(const Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev);
+  // from: start the search at this point's κ, β − 1 and scale instead of between the probes.
+  void fit_ratio(const Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev,
+                 const Point* from = nullptr);
   void fit_tension_only(const Point& start, Point& final_point, Evaluation& ev);
-  void fit_fracture_energy(Point& p, Evaluation& ev);
+  std::optional<Stats> fracture_energy_at(const Point& p, int round);
+  void tune_crack_factor(Point& p);
+  void fit_with_fracture_energy(Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev);
   void finish(const Point& final_point, const Evaluation& ev, const ElasticStage& st);
 
   const Mix& mix_;
@@ -407,7 +411,8 @@ void Calibrator::choose_alpha(Point& best, ElasticStage& best_stage, Probe& prob
 // and β − 1 follows from the strengths by that proportion. NLopt moves κ to match f'c/f_t; every
 // trial carries over the β − 1 and the stiffness scale that the previous trial called for, so
 // the trial that meets all targets is itself the measurement.
-void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev) {
+void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev,
+                           const Point* from) {
   const double target = mix_.compressive_strength / mix_.tensile_strength;
   // Start: ln(f'c/f_t) linear in ln κ between the two probes that bracket the target.
   const double la = std::log(std::max(lo.pred.ratio(), 1e-9)), lb = std::log(std::max(hi.pred.ratio(), 1e-9));
@@ -418,6 +423,11 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
                       (1.0 - w) * lo.pred.factor + w * hi.pred.factor};
   double eps = start.strain_limit * strain_factor(mid);
   double scale = start.scale * (mid.factor > 0.8 && mid.factor < 1.25 ? mid.factor : 1.0);
+  if (from) {
+    x0 = std::log(std::clamp(from->kappa, kKappaLow, kKappaHigh));
+    eps = from->strain_limit;
+    scale = from->scale;
+  }
   double best_J = 1e300, best_raw = 1e300;
   Point best_fit = start, accepted_point = start;
   Predicted best_pred;
@@ -489,40 +499,60 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
 
 // Stage 5: the fracture energy. Tension tests run on into their softening tail give the work of
 // fracture G_f per ligament area; the crack factor a scales u_f, and G_f with it (each spring
-// releases a·π·G_f·t·L/(2S) whatever β, so G_f follows a alone to first order). The strengths move
-// a little with the softening, so β − 1 and the scale are put back after each change of a.
-void Calibrator::fit_fracture_energy(Point& p, Evaluation& ev) {
-  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy) return;
-  for (int round = 0; round < 3; ++round) {
-    const solver::Material m = material_at(p);
-    const FractureEnergy fe = measure_fracture_energy(specimens_, m, mix_, options_);
-    simulations_ += static_cast<int>(fe.tests.size());
-    if (fe.reached == 0) {
-      say("fracture energy: no tension test reached its tail (2% of the peak) within the strain limit; G_f not measured");
-      return;
-    }
-    const Stats G = fe.energy;
-    const int reached = fe.reached;
-    const auto& tails = fe.tests;
-    ev.measured.fracture_energy = G;
-    const double err = G.mean / mix_.fracture_energy - 1.0;
-    say("fracture energy " + std::to_string(round + 1) + ": crack factor " + fmt("%.3f", p.crack_factor) + ", u_f " +
-        fmt("%.3g um", m.softening_opening * 1e6) + " -> G_f " + fmt("%.1f J/m2", G.mean) + " (" + pct(err) +
-        ", target " + fmt("%.1f", mix_.fracture_energy) + ", " + std::to_string(reached) + " of " +
-        std::to_string(tails.size()) + " seeds)");
-    if (std::abs(err) <= options_.fracture_energy_tolerance || round == 2) return;
-    p.crack_factor *= std::clamp(mix_.fracture_energy / G.mean, 0.25, 4.0);
-    for (int pass = 0; pass < 3; ++pass) {
-      const Predicted pr = strength(p, &ev);
-      const auto [rc, rt, rE] = relative_errors(ev.measured);
-      say("  strengths at crack factor " + fmt("%.3f", p.crack_factor) + ": f'c " +
-          mpa(ev.measured.compressive_strength.mean) + " (" + pct(rc) + "), f_t " +
-          mpa(ev.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " + gpa(ev.measured.youngs_modulus.mean) +
-          " (" + pct(rE) + ")");
-      if (misfit(ev.measured) <= 2.0 / 3.0) break;
-      p.strain_limit *= strain_factor(pr);
-      if (pr.factor > 0.0) p.scale *= pr.factor;
-    }
+// releases a·π·G_f·t·L/(2S) whatever β and C, so G_f follows a alone to first order, but a moves
+// f'c/f_t). So a is tuned first, at the point between the probes, then the strengths are fitted at
+// that a (stage 3), and G_f is measured again at the result; if it is still out of tolerance, a is
+// tuned there and the fit repeated from the result, once.
+std::optional<Stats> Calibrator::fracture_energy_at(const Point& p, int round) {
+  const solver::Material m = material_at(p);
+  const FractureEnergy fe = measure_fracture_energy(specimens_, m, mix_, options_);
+  simulations_ += static_cast<int>(fe.tests.size());
+  if (fe.reached == 0) {
+    say("fracture energy: no tension test reached its tail (2% of the peak) within the strain limit; G_f not measured");
+    return std::nullopt;
+  }
+  const double err = fe.energy.mean / mix_.fracture_energy - 1.0;
+  say("fracture energy " + std::to_string(round) + ": crack factor " + fmt("%.3f", p.crack_factor) + ", u_f " +
+      fmt("%.3g um", m.softening_opening * 1e6) + " -> G_f " + fmt("%.1f J/m2", fe.energy.mean) + " (" + pct(err) +
+      ", target " + fmt("%.1f", mix_.fracture_energy) + ", " + std::to_string(fe.reached) + " of " +
+      std::to_string(fe.tests.size()) + " seeds)");
+  return fe.energy;
+}
+
+void Calibrator::tune_crack_factor(Point& p) {
+  for (int round = 1; round <= 3; ++round) {
+    const std::optional<Stats> G = fracture_energy_at(p, round);
+    if (!G || std::abs(G->mean / mix_.fracture_energy - 1.0) <= 0.5 * options_.fracture_energy_tolerance) return;
+    p.crack_factor *= std::clamp(mix_.fracture_energy / G->mean, 0.25, 4.0);
+  }
+}
+
+void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const Probe& hi, Point& final_point,
+                                          Evaluation& ev) {
+  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy) {
+    fit_ratio(start, lo, hi, final_point, ev);
+    return;
+  }
+  // The point between the probes that stage 3 would start from.
+  const double target = mix_.compressive_strength / mix_.tensile_strength;
+  const double la = std::log(std::max(lo.pred.ratio(), 1e-9)), lb = std::log(std::max(hi.pred.ratio(), 1e-9));
+  const double w = std::abs(lb - la) > 1e-6 ? std::clamp((std::log(target) - la) / (lb - la), 0.0, 1.0) : 0.5;
+  Point guess = start;
+  guess.kappa = std::exp(std::log(lo.kappa) + w * (std::log(hi.kappa) - std::log(lo.kappa)));
+  const Predicted mid{(1.0 - w) * lo.pred.fc + w * hi.pred.fc, (1.0 - w) * lo.pred.ft + w * hi.pred.ft, 1.0};
+  guess.strain_limit = start.strain_limit * strain_factor(mid);
+  tune_crack_factor(guess);
+  start.crack_factor = guess.crack_factor;
+  fit_ratio(start, lo, hi, final_point, ev);
+  for (int again = 0; again < 2; ++again) {
+    const std::optional<Stats> G = fracture_energy_at(final_point, 0);
+    if (!G) return;
+    ev.measured.fracture_energy = *G;
+    if (again == 1 || std::abs(G->mean / mix_.fracture_energy - 1.0) <= options_.fracture_energy_tolerance) return;
+    Point from = final_point;
+    tune_crack_factor(from);
+    start.crack_factor = from.crack_factor;
+    fit_ratio(start, lo, hi, final_point, ev, &from);
   }
 }
 
@@ -646,8 +676,7 @@ Calibration Calibrator::run() {
   } else {
     Probe lo, hi;
     choose_alpha(start, stage, lo, hi);
-    fit_ratio(start, lo, hi, final_point, ev);
-    fit_fracture_energy(final_point, ev);
+    fit_with_fracture_energy(start, lo, hi, final_point, ev);
   }
   finish(final_point, ev, stage);
   out_.evaluations = evaluations_;

@@ -129,6 +129,11 @@ RunSummary summarize(const RunFile& run) {
     }
   }
 
+  if (run.has_series("fracture_work")) {
+    const std::vector<double> w = run.series("fracture_work");
+    if (!w.empty()) s.fracture_work = w.back();
+  }
+
   s.state_by_index = classify(s.damage_index, damage_thresholds.damage_index);
   s.state = s.state_by_index;
   if (s.max_drift) {

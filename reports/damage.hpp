@@ -57,6 +57,7 @@ struct RunSummary {
   double structure_height = 0, structure_width = 0;  // m, free discs at t=0
   std::optional<double> max_drift, residual_drift;   // absent without /series/top_displacement
   std::optional<double> peak_base_shear;             // N, absent without /series/base_shear
+  std::optional<double> fracture_work;               // J dissipated by cracking at the end, /series/fracture_work
   DamageState state_by_index = DamageState::none;
   std::optional<DamageState> state_by_drift;
   DamageState state = DamageState::none;  // the worse of the two

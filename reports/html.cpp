@@ -114,6 +114,7 @@ std::string damage(const RunReport& r) {
   row("max drift", s.max_drift ? pct(*s.max_drift) : "&ndash;");
   row("residual drift", s.residual_drift ? pct(*s.residual_drift) : "&ndash;");
   row("peak base shear", s.peak_base_shear ? num(*s.peak_base_shear / 1000) + " kN" : "&ndash;");
+  row("energy dissipated by cracking", s.fracture_work ? num(*s.fracture_work) + " J" : "&ndash;");
   o << "<tr><th>damage state by damage index</th>" << state_cell(s.state_by_index) << "</tr>";
   o << "<tr><th>damage state by drift</th>"
     << (s.state_by_drift ? state_cell(*s.state_by_drift) : std::string("<td>&ndash;</td>")) << "</tr>";

@@ -30,6 +30,7 @@ Json run_json(const RunSummary& s, bool with_schema) {
   j["max_drift"] = number_or_null(s.max_drift);
   j["residual_drift"] = number_or_null(s.residual_drift);
   j["peak_base_shear"] = number_or_null(s.peak_base_shear);
+  j["fracture_work"] = number_or_null(s.fracture_work);
   j["damage_state"] = to_string(s.state);
   j["damage_state_by_index"] = to_string(s.state_by_index);
   j["damage_state_by_drift"] = s.state_by_drift ? Json(to_string(*s.state_by_drift)) : Json(nullptr);
