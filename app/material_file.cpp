@@ -329,6 +329,7 @@ solver::Material material_for(const MaterialFile& m, double thickness, double me
     in.strain_limit = m.derivation->strain_limit;
     in.cohesion_ratio = m.derivation->cohesion_ratio;
     in.fracture_energy = m.target->fracture_energy;
+    in.crack_strain = m.target->youngs_modulus > 0.0 ? m.target->tensile_strength / m.target->youngs_modulus : 0.0;
     in.crack_factor = m.derivation->crack_factor > 0.0 ? m.derivation->crack_factor : 1.0;
     in.alpha = m.micro.alpha;
     in.pore_friction = m.micro.pore_friction;

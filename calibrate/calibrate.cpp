@@ -218,6 +218,7 @@ class Calibrator {
   std::optional<Stats> fracture_energy_at(const Point& p, int round);
   void tune_crack_factor(Point& p);
   void fit_with_fracture_energy(Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev);
+  double crack_factor_ = 1.0;  // a, once tuned (stage 1b): every later point starts with it
   void finish(const Point& final_point, const Evaluation& ev, const ElasticStage& st);
 
   const Mix& mix_;
@@ -369,6 +370,7 @@ void Calibrator::choose_alpha(Point& best, ElasticStage& best_stage, Probe& prob
     Point p;
     const ElasticStage st = elastic_stage(alpha, p);
     p.strain_limit = eps_t_;
+    p.crack_factor = crack_factor_;
     auto probe = [&](double kappa) {
       Point q = p;
       q.kappa = kappa;
@@ -497,12 +499,13 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
   }
 }
 
-// Stage 5: the fracture energy. Tension tests run on into their softening tail give the work of
-// fracture G_f per ligament area; the crack factor a scales u_f, and G_f with it (each spring
-// releases a·π·G_f·t·L/(2S) whatever β and C, so G_f follows a alone to first order, but a moves
-// f'c/f_t). So a is tuned first, at the point between the probes, then the strengths are fitted at
-// that a (stage 3), and G_f is measured again at the result; if it is still out of tolerance, a is
-// tuned there and the fit repeated from the result, once.
+// Stage 1b and 5: the fracture energy. Tension tests run on into their softening tail give the
+// work of fracture G_f per ligament area; the crack factor a scales u_f, and G_f with it (each
+// spring releases a·π·G_f·t·L/(2S) whatever β and C, so G_f follows a alone to first order), but
+// a moves f'c/f_t a lot. So a is tuned first, after the elastic stage at a first guess of β and
+// κ, before the bonding range is chosen (stage 2 probes at that a); after the strength fit G_f is
+// measured again, and if it is out of tolerance a is tuned there and the fit repeated from the
+// result, once.
 std::optional<Stats> Calibrator::fracture_energy_at(const Point& p, int round) {
   const solver::Material m = material_at(p);
   const FractureEnergy fe = measure_fracture_energy(specimens_, m, mix_, options_);
@@ -529,21 +532,8 @@ void Calibrator::tune_crack_factor(Point& p) {
 
 void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const Probe& hi, Point& final_point,
                                           Evaluation& ev) {
-  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy) {
-    fit_ratio(start, lo, hi, final_point, ev);
-    return;
-  }
-  // The point between the probes that stage 3 would start from.
-  const double target = mix_.compressive_strength / mix_.tensile_strength;
-  const double la = std::log(std::max(lo.pred.ratio(), 1e-9)), lb = std::log(std::max(hi.pred.ratio(), 1e-9));
-  const double w = std::abs(lb - la) > 1e-6 ? std::clamp((std::log(target) - la) / (lb - la), 0.0, 1.0) : 0.5;
-  Point guess = start;
-  guess.kappa = std::exp(std::log(lo.kappa) + w * (std::log(hi.kappa) - std::log(lo.kappa)));
-  const Predicted mid{(1.0 - w) * lo.pred.fc + w * hi.pred.fc, (1.0 - w) * lo.pred.ft + w * hi.pred.ft, 1.0};
-  guess.strain_limit = start.strain_limit * strain_factor(mid);
-  tune_crack_factor(guess);
-  start.crack_factor = guess.crack_factor;
   fit_ratio(start, lo, hi, final_point, ev);
+  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy) return;
   for (int again = 0; again < 2; ++again) {
     const std::optional<Stats> G = fracture_energy_at(final_point, 0);
     if (!G) return;
@@ -551,7 +541,7 @@ void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const P
     if (again == 1 || std::abs(G->mean / mix_.fracture_energy - 1.0) <= options_.fracture_energy_tolerance) return;
     Point from = final_point;
     tune_crack_factor(from);
-    start.crack_factor = from.crack_factor;
+    crack_factor_ = start.crack_factor = from.crack_factor;
     fit_ratio(start, lo, hi, final_point, ev, &from);
   }
 }
@@ -674,6 +664,15 @@ Calibration Calibrator::run() {
     stage = elastic_stage(mix_.alpha.value_or(1.5), start);
     fit_tension_only(start, final_point, ev);
   } else {
+    if (mix_.fracture_energy > 0.0 && options_.fit_fracture_energy) {
+      // Stage 1b at the starting bonding range, β − 1 at the tensile strain and a middle κ.
+      Point guess;
+      elastic_stage(mix_.alpha.value_or(1.5), guess);
+      guess.strain_limit = eps_t_;
+      guess.kappa = 3.0;
+      tune_crack_factor(guess);
+      crack_factor_ = guess.crack_factor;
+    }
     Probe lo, hi;
     choose_alpha(start, stage, lo, hi);
     fit_with_fracture_energy(start, lo, hi, final_point, ev);
@@ -770,6 +769,7 @@ ElasticInput calibration_input(const Mix& mix, const std::vector<LabSpecimen>& s
   in.contact_friction = mix.contact_friction;
   in.dashpot_ratio = mix.dashpot_ratio;
   in.fracture_energy = mix.fracture_energy;
+  in.crack_strain = mix.tensile_strength / mix.youngs_modulus;
   return in;
 }
 

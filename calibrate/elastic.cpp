@@ -125,7 +125,7 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log)
   m.contact_friction = in.contact_friction;
   m.dashpot_ratio = in.dashpot_ratio;
   m.softening_opening = softening_opening(in.fracture_energy, in.crack_factor, in.thickness, in.bond_density,
-                                          m.kn_pore, in.strain_limit);
+                                          m.kn_pore, in.strain_limit, in.crack_strain);
   if (log) {
     std::ostringstream o;
     if (in.shear_ratio > 0.0) o << "shear ratio ks/kn set to " << in.shear_ratio << " (refined by virtual tests)\n";
@@ -145,9 +145,11 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log)
 }
 
 double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
-                         double kn_pore, double strain_limit) {
+                         double kn_pore, double strain_limit, double reference_strain) {
   if (!(fracture_energy > 0.0) || !(bond_density > 0.0) || !(kn_pore > 0.0) || !(strain_limit > 0.0)) return 0.0;
-  return crack_factor * std::numbers::pi * fracture_energy * thickness / (bond_density * kn_pore * strain_limit);
+  const double relative = reference_strain > 0.0 ? reference_strain / strain_limit : 1.0;
+  return crack_factor * relative * std::numbers::pi * fracture_energy * thickness /
+         (bond_density * kn_pore * strain_limit);
 }
 
 double cohesion_ratio(const solver::Material& m, double d) {

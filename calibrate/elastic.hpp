@@ -104,6 +104,8 @@ struct ElasticInput {
   // straight crack through a network of bond density S releases a·G_f per unit area.
   double fracture_energy = 0.0;
   double crack_factor = 1.0;
+  // ε_ref = f_t/E of the mix: a is taken relative to ε_ref/(β − 1) (0: not), see softening_opening.
+  double crack_strain = 0.0;
   double pore_friction = 0.5;     // μ of eq. 7
   double contact_friction = 0.5;  // μ_c of element springs
   double dashpot_ratio = 0.5;     // dashpots on every spring, fraction of critical
@@ -118,8 +120,14 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log 
 // unit area: a spring of length L is cut by a crack of length ℓ with probability ℓ·L·|cos θ|/A,
 // so springs that each release W = π·G_f·t·L/(2S) release G_f·t·ℓ on average (⟨|cos θ|⟩ = 2/π,
 // S = ΣL²/A); W = ½·k_n,p·(β − 1)·L·u_f gives u_f, the same for every L (crack band).
+// The crack factor stands for what a straight cut leaves out: cracks meander and a process zone
+// of partly softened springs surrounds them, wider when the springs are more ductile (u_f/u₀
+// larger). Measured, the work of fracture at a fixed factor grows as 1/(β − 1) (C30: ×1.7 when β − 1
+// fell from 8.8e-5 to 5.5e-5), so with reference_strain > 0 the factor is taken relative to
+// reference_strain/(β − 1): u_f = a·(ε_ref/(β − 1))·π·G_f·t/(S·k_n,p·(β − 1)), and a tuned at one β
+// holds at another (docs/calibration.md, "Fracture energy").
 double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
-                         double kn_pore, double strain_limit);
+                         double kn_pore, double strain_limit, double reference_strain = 0.0);
 
 // The cohesion ratio of a material: C / (k_n,p (β − 1) d).
 double cohesion_ratio(const solver::Material& m, double mean_diameter);

@@ -9,4 +9,4 @@ compressive_strength: 8 MPa
 tensile_strength: 0.5 MPa
 gravel: {min_diameter: 5 mm, max_diameter: 10 mm}
 specimen: {width: 100 mm, height: 200 mm, thickness: 100 mm}
-seeds: [1, 2, 3, 4, 5]
+seeds: [1, 2, 3]
