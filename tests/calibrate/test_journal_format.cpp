@@ -27,7 +27,7 @@ TEST(JournalFormat, AnOlderFormatIsRefusedByName) {
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("format 1"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("reads format 2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("reads format 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("remove it"), std::string::npos) << msg;
   }
   EXPECT_EQ(fs::file_size(path), 48u) << "the refused journal was changed";
