@@ -87,25 +87,10 @@ void summary(std::ostream& o, const calibrate::Calibration& c, int threads, cons
 
 }  // namespace
 
-int calibrate_command(const CalibrateArgs& args) {
-  calibrate::Mix mix = load_mix_file(args.mix);
-  if (args.seeds > 0) {
-    mix.seeds.clear();
-    for (int k = 1; k <= args.seeds; ++k) mix.seeds.push_back(static_cast<uint64_t>(k));
-  }
-  if (mix.name.empty()) mix.name = std::filesystem::path(stem_of(args.mix)).filename().string();
-  calibrate::CalibrationOptions options;
-  options.threads = std::max(1, args.threads);
-  if (isatty(fileno(stderr)))
-    options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-  const std::string stem = stem_of(args.output);
-  const std::string folder = std::filesystem::path(args.output).parent_path().string();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError("-o " + args.output + ": the folder " + folder + " does not exist");
-
-  // Finished virtual tests go to NAME.journal as they end; a rerun after an interruption
-  // recalls them and goes on from there. Removed once the calibration is written.
-  const std::string journal_path = stem + ".journal";
+calibrate::Calibration calibrate_journalled(const calibrate::Mix& mix, const std::string& mix_path,
+                                            calibrate::CalibrationOptions options, const std::string& journal_path) {
+  // Finished virtual tests go to the journal as they end; a rerun after an interruption
+  // recalls them and goes on from there. The caller removes it once the calibration is written.
   std::unique_ptr<calibrate::LabJournal> journal;
   try {
     journal = std::make_unique<calibrate::LabJournal>(journal_path);
@@ -116,19 +101,21 @@ int calibrate_command(const CalibrateArgs& args) {
     std::fprintf(stderr, "resuming: %zu finished virtual tests in %s are recalled, not run again\n", journal->loaded(),
                  journal_path.c_str());
   options.journal = journal.get();
-
-  calibrate::Calibration c;
   try {
-    c = calibrate::calibrate(mix, options);
+    return calibrate::calibrate(mix, options);
   } catch (const InputError& e) {
     // e.g. gravel larger than the specimen: at the mix file's key. The specimen's packing is
     // built from `gravel`, its size from `specimen` (mix_file.cpp).
-    rethrow_located(Node::load_file(args.mix), e,
+    rethrow_located(Node::load_file(mix_path), e,
                     {{"structure.packing", "gravel"}, {"packing", "gravel"}, {"structure", "specimen"}});
   } catch (const std::invalid_argument& e) {
-    throw InputError(args.mix + ": " + e.what());
+    throw InputError(mix_path + ": " + e.what());
   }
+}
 
+std::vector<std::string> write_calibration(const calibrate::Calibration& c, const calibrate::CalibrationOptions& options,
+                                           const std::string& material_path) {
+  const std::string stem = stem_of(material_path);
   const std::string csv = stem + ".curves.csv", h5 = stem + ".curves.h5";
   try {
     calibrate::write_curves_csv(csv, c);
@@ -143,11 +130,32 @@ int calibrate_command(const CalibrateArgs& args) {
   const MaterialFile file = material_file_from(
       c, run,
       {std::filesystem::path(csv).filename().string(), std::filesystem::path(h5).filename().string()});
-  write_material_file(args.output, file);
-  journal.reset();
+  write_material_file(material_path, file);
+  return {material_path, csv, h5};
+}
+
+int calibrate_command(const CalibrateArgs& args) {
+  calibrate::Mix mix = load_mix_file(args.mix);
+  if (args.seeds > 0) {
+    mix.seeds.clear();
+    for (int k = 1; k <= args.seeds; ++k) mix.seeds.push_back(static_cast<uint64_t>(k));
+  }
+  if (mix.name.empty()) mix.name = std::filesystem::path(stem_of(args.mix)).filename().string();
+  calibrate::CalibrationOptions options;
+  options.threads = std::max(1, args.threads);
+  if (isatty(fileno(stderr)))
+    options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  const std::string folder = std::filesystem::path(args.output).parent_path().string();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError("-o " + args.output + ": the folder " + folder + " does not exist");
+
+  // NAME.journal: removed once the calibration is written.
+  const std::string journal_path = stem_of(args.output) + ".journal";
+  const calibrate::Calibration c = calibrate_journalled(mix, args.mix, options, journal_path);
+  const std::vector<std::string> written = write_calibration(c, options, args.output);
   std::error_code ignored;
   std::filesystem::remove(journal_path, ignored);
-  summary(std::cout, c, options.threads, {args.output, csv, h5});
+  summary(std::cout, c, options.threads, written);
   return !c.reached && args.strict ? 1 : 0;
 }
 

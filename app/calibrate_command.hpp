@@ -2,6 +2,8 @@
 #pragma once
 #include <string>
 
+#include "calibrate/calibrate.hpp"
+
 namespace mdem::app {
 
 struct CalibrateArgs {
@@ -16,5 +18,16 @@ struct CalibrateArgs {
 // Returns the exit status: 0 when the targets are met (or when they are not and !strict),
 // 1 when a target is not reachable and strict. Bad input throws mdem::InputError (exit 2).
 int calibrate_command(const CalibrateArgs& args);
+
+// The steps of `mdem calibrate` that `mdem run` shares for a mix.yaml material (material_cache.hpp).
+// calibrate::calibrate with finished virtual tests journalled in `journal_path` (an interrupted
+// calibration resumes from it; "resuming: ..." on stderr when it holds tests); an error of the
+// specimen is located at the mix file's key (`mix_path`).
+calibrate::Calibration calibrate_journalled(const calibrate::Mix& mix, const std::string& mix_path,
+                                            calibrate::CalibrationOptions options, const std::string& journal_path);
+// Writes `material_path` and its curves beside it (<stem>.curves.csv, <stem>.curves.h5); returns
+// the three paths written, the material file last (atomically).
+std::vector<std::string> write_calibration(const calibrate::Calibration& c, const calibrate::CalibrationOptions& options,
+                                           const std::string& material_path);
 
 }  // namespace mdem::app
