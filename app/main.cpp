@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--duration", run.duration, "simulated time in seconds, instead of the scenario's")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+  run_cmd->add_flag("--allow-uncalibrated", run.allow_uncalibrated,
+                    "run a material on a packing it was not calibrated on (adapted; the warning is kept in run.h5)");
 
   mdem::app::CalibrateArgs cal;
   auto* cal_cmd = app.add_subcommand("calibrate", "Fit micro-parameters to a concrete mix (writes material.yaml)");

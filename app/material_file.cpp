@@ -45,7 +45,9 @@ MaterialProperties read_properties(const Node& n, bool measured) {
     n.allow_only({"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength", "strain_at_peak"});
   MaterialProperties p;
   p.youngs_modulus = n["youngs_modulus"].quantity_positive(D::pressure);
-  p.poisson_ratio = n["poisson_ratio"].range(-1.0, 0.5, true, true);
+  // A target is a continuum's ν; a measured value is what the virtual gauge saw and is kept as
+  // it was written (a lattice's lateral strain after cracking can give more than 0.5).
+  p.poisson_ratio = measured ? n["poisson_ratio"].number() : n["poisson_ratio"].range(-1.0, 0.5, true, true);
   p.compressive_strength = n["compressive_strength"].quantity_non_negative(D::pressure);
   p.tensile_strength = n["tensile_strength"].quantity_non_negative(D::pressure);
   if (auto v = n.optional("strain_at_peak")) p.strain_at_peak = v->quantity_non_negative(D::dimensionless);

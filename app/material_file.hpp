@@ -88,7 +88,9 @@ solver::Material material_for(const MaterialFile& m, double thickness, double me
 // The same for a structure packed as `packing` ("triangular" or "random"). A triangular lattice
 // of touching discs gets its springs from the target E and ν by the exact lattice relations
 // (docs/calibration.md) and packing fraction π/(2√3); β, the cohesion ratio and the friction
-// carry over, and a warning says that strength was calibrated on another packing.
+// carry over, and a warning says that strength was calibrated on another packing. The scenario
+// reader refuses a material on another packing kind unless --allow-uncalibrated (or it is steel);
+// only then does this adapt one (docs/input-format.md, "Packing").
 solver::Material material_for(const MaterialFile& m, double thickness, double mean_diameter,
                               const std::string& packing, std::vector<std::string>* warnings);
 

@@ -72,6 +72,11 @@ int run_command(const RunArgs& args) {
   if (resume && args.duration > 0.0)
     throw InputError("--duration: a resumed run keeps the end time it started with");
 
+  ScenarioOptions load;
+  load.allow_uncalibrated = args.allow_uncalibrated;
+  load.cache_dir = args.cache_dir;
+  load.calibration_threads = std::max(1, args.threads);
+  load.note = [](const std::string& s) { std::cerr << "mdem run: " << s << "\n"; };
   Scenario sc;
   solver::ResumePoint from;
   std::string scenario_path;
@@ -81,11 +86,13 @@ int run_command(const RunArgs& args) {
     for (const auto& note : from.notes) std::cerr << "note: " << note << "\n";
     // Relative paths in the scenario (materials, records) resolve against its original folder.
     scenario_path = from.scenario_path;
-    sc = load_scenario_text(from.scenario, scenario_path.empty() ? args.resume : scenario_path);
+    // The run was accepted when it started (its warnings are in its file): no packing check again.
+    load.allow_uncalibrated = true;
+    sc = load_scenario_text(from.scenario, scenario_path.empty() ? args.resume : scenario_path, load);
     sc.model.settings.duration = from.end_time;
     sc.model.settings.threads = args.threads > 0 ? args.threads : std::max(1, from.threads);
   } else {
-    sc = load_scenario(args.scenario);
+    sc = load_scenario(args.scenario, load);
     scenario_path = std::filesystem::absolute(args.scenario).lexically_normal().string();
     if (args.threads > 0) sc.model.settings.threads = args.threads;
     if (args.duration > 0.0) sc.model.settings.duration = args.duration;

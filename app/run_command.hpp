@@ -14,6 +14,10 @@ struct RunArgs {
   int threads = 0;          // 0: as in the scenario (default 1), or as in the resumed run
   double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
   bool quiet = false;
+  // Run a material on a packing it was not calibrated on (adapted, with a warning kept in
+  // /meta/warnings) instead of stopping with an input error.
+  bool allow_uncalibrated = false;
+  std::string cache_dir;    // calibrations of mix.yaml materials; empty: default_cache_dir()
 };
 
 // --checkpoint-every: sets one of steps / seconds (the other 0); "off" or 0 sets neither.

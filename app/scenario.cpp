@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/material_cache.hpp"
 #include "app/material_file.hpp"
+#include "app/mix_file.hpp"
 #include "app/yaml_reader.hpp"
 #include "mdem/constants.hpp"
 #include "records/records.hpp"
@@ -17,9 +19,126 @@ namespace {
 
 using D = Dimension;
 
-structures::PackingSpec read_packing(const Node& n) {
+// Where a material comes from. Files are read when first needed: for the default packing (a
+// structure without `packing.kind` is packed the way its material was calibrated), or when a
+// division uses the material.
+struct MaterialSource {
+  enum class Kind { file, inline_micro, mix };
+  explicit MaterialSource(Node n) : node(std::move(n)) {}
+  Node node;  // materials.<key>
+  bool loaded = false;
+  Kind kind = Kind::inline_micro;
+  MaterialFile file;           // Kind::file
+  std::string path;            // Kind::file and Kind::mix: the file it names
+  calibrate::Mix mix;          // Kind::mix
+  double stiffness_scale = 1.0;
+
+  // Steel: fitted to its yield strength in tension only (docs/input-format.md, "Materials").
+  bool tension_only() const {
+    if (kind == Kind::mix) return mix.compressive_strength <= 0.0;
+    return kind == Kind::file && file.target && file.target->compressive_strength <= 0.0;
+  }
+
+  // A path to a material.yaml or a mix.yaml, or an inline map of micro-parameters; a path may
+  // be a map {file: ..., stiffness_scale: k} to scale the springs (steel = 15 × concrete).
+  void load() {
+    if (loaded) return;
+    loaded = true;
+    std::optional<Node> f;
+    if (node.is_scalar()) {
+      f = node;
+    } else if (node.has("file")) {
+      node.allow_only({"file", "stiffness_scale"});
+      f = node["file"];
+      if (auto v = node.optional("stiffness_scale")) stiffness_scale = v->positive();
+    }
+    if (!f) return;  // inline micro-parameters, read once the thickness is known
+    path = f->resolve_path(f->text());
+    const Node root = Node::load_file(path);
+    if (root.is_map() && !root.has("micro") && root.has("youngs_modulus")) {
+      kind = Kind::mix;
+      mix = load_mix_file(path);
+    } else {
+      kind = Kind::file;
+      file = load_material_file(path);
+    }
+  }
+};
+
+structures::SizeDistribution scaled(structures::SizeDistribution d, double s) {
+  d.min_diameter *= s;
+  d.max_diameter *= s;
+  for (double& g : d.grading_diameter) g *= s;
+  return d;
+}
+
+// The packing a material was calibrated on, at mean diameter d: its lattice, or its grading
+// scaled by d / (the calibration's mean diameter). Inline materials (and files that do not
+// record their sizes) have none.
+std::optional<structures::PackingSpec> calibrated_packing(const MaterialSource& src, double d) {
+  if (src.kind == MaterialSource::Kind::mix) {
+    if (src.mix.specimen.triangular) return structures::PackingSpec::triangular_lattice(d);
+    structures::PackingSpec p = structures::PackingSpec::random_sizes(d, d);
+    p.sizes = scaled(src.mix.specimen.sizes, d / src.mix.specimen.sizes.mean());
+    p.diameter = d;
+    return p;
+  }
+  if (src.kind != MaterialSource::Kind::file) return std::nullopt;
+  const MaterialFile& m = src.file;
+  if (m.packing == "triangular") return structures::PackingSpec::triangular_lattice(d);
+  if (m.packing != "random" || !(m.mean_diameter > 0.0 && m.min_diameter > 0.0 && m.max_diameter > 0.0))
+    return std::nullopt;
+  structures::PackingSpec p = structures::PackingSpec::random_sizes(d * m.min_diameter / m.mean_diameter,
+                                                                    d * m.max_diameter / m.mean_diameter);
+  p.diameter = d;
+  return p;
+}
+
+bool same_packing(const structures::PackingSpec& a, const structures::PackingSpec& b) {
+  const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+  if (a.kind != b.kind) return false;
+  if (a.kind == structures::PackingKind::triangular) return near(a.diameter, b.diameter);
+  if (!near(a.sizes.min_diameter, b.sizes.min_diameter) || !near(a.sizes.max_diameter, b.sizes.max_diameter) ||
+      a.sizes.grading_diameter.size() != b.sizes.grading_diameter.size())
+    return false;
+  for (std::size_t k = 0; k < a.sizes.grading_diameter.size(); ++k)
+    if (!near(a.sizes.grading_diameter[k], b.sizes.grading_diameter[k]) ||
+        !near(a.sizes.grading_passing[k], b.sizes.grading_passing[k]))
+      return false;
+  return true;
+}
+
+// `kind` given: a lattice of `diameter`, or random `min_diameter`..`max_diameter`. `kind` absent:
+// the packing the structure's materials were calibrated on (steel and inline materials aside),
+// at mean diameter `diameter`. *mean_diameter: the member's disc size the materials scale to.
+structures::PackingSpec read_packing(const Node& n, std::vector<MaterialSource>& sources, double* mean_diameter) {
   n.allow_only({"kind", "diameter", "min_diameter", "max_diameter"});
   structures::PackingSpec p;
+  if (!n.has("kind")) {
+    if (n.has("min_diameter") || n.has("max_diameter"))
+      n.fail("expected `kind: random` with min_diameter/max_diameter, or only `diameter` (the packing the material "
+             "was calibrated on, scaled to that mean diameter)");
+    const Node dn = n["diameter"];
+    const double d = dn.quantity_positive(D::length);
+    std::optional<structures::PackingSpec> found;
+    const MaterialSource* from = nullptr;
+    for (MaterialSource& src : sources) {
+      src.load();
+      if (src.tension_only()) continue;
+      std::optional<structures::PackingSpec> q = calibrated_packing(src, d);
+      if (!q) continue;
+      if (found && !same_packing(*found, *q))
+        n.fail("expected `kind` and sizes: " + from->node.path() + " and " + src.node.path() +
+               " were calibrated on different packings, so there is no one default packing");
+      if (!found) from = &src;
+      found = q;
+    }
+    if (!found)
+      n.fail("expected `kind: triangular` or `kind: random` with min_diameter and max_diameter: no material of this "
+             "structure records the packing it was calibrated on (inline materials do not)");
+    *mean_diameter = d;
+    return *found;
+  }
   const std::string kind = n["kind"].choice({"triangular", "random"});
   if (kind == "triangular") {
     p = structures::PackingSpec::triangular_lattice(n["diameter"].quantity_positive(D::length));
@@ -29,6 +148,7 @@ structures::PackingSpec read_packing(const Node& n) {
     if (dmax < dmin) n["max_diameter"].fail("expected max_diameter ≥ min_diameter");
     p = structures::PackingSpec::random_sizes(dmin, dmax);
   }
+  *mean_diameter = p.typical();
   return p;
 }
 
@@ -51,12 +171,12 @@ void set_length(const Node& s, const char* key, T& field) {
   if (auto v = s.optional(key)) field = v->quantity_positive(D::length);
 }
 
-solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diameter, std::string* packing_kind) {
+solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<MaterialSource>& sources,
+                                double* mean_diameter, structures::PackingSpec* packing_spec) {
   const std::string kind = s["template"].choice({"specimen", "frame", "wall", "framed_wall", "rc_pier", "block"});
   const auto packing = [&] {
-    structures::PackingSpec p = read_packing(s["packing"]);
-    *packing_kind = p.kind == structures::PackingKind::triangular ? "triangular" : "random";
-    return p;
+    *packing_spec = read_packing(s["packing"], sources, mean_diameter);
+    return *packing_spec;
   };
   if (kind == "specimen") {
     s.allow_only({"template", "width", "height", "thickness", "packing", "platen_rows"});
@@ -70,7 +190,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
       if (rows < 1 || rows > 10) v->fail("expected a whole number of rows from 1 to 10");
       spec.platen_rows = static_cast<int>(rows);
     }
-    *mean_diameter = spec.packing.typical();
     return structures::make_specimen(spec, seed);
   }
   if (kind == "frame") {
@@ -86,7 +205,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     spec.ground = read_ground(s.optional("ground"));
-    *mean_diameter = spec.packing.typical();
     return structures::make_frame(spec, seed);
   }
   if (kind == "wall") {
@@ -97,7 +215,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     spec.ground = read_ground(s.optional("ground"));
-    *mean_diameter = spec.packing.typical();
     return structures::make_wall(spec, seed);
   }
   if (kind == "framed_wall") {
@@ -113,7 +230,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
     spec.ground = read_ground(s.optional("ground"));
     if (auto v = s.optional("wall_frame_joint"))
       spec.wall_frame_joint = v->choice({"none", "bonded"}) == "none" ? solver::JointKind::none : solver::JointKind::bonded;
-    *mean_diameter = spec.packing.typical();
     return structures::make_framed_wall(spec, seed);
   }
   if (kind == "rc_pier") {
@@ -136,7 +252,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
       if (auto v = r->optional("anchored")) spec.rebars.anchored = v->boolean();
     }
     spec.ground = read_ground(s.optional("ground"));
-    *mean_diameter = spec.packing.typical();
     return structures::make_rc_pier(spec, seed);
   }
   // block: the benchmark lattice (nx × nz equal discs) on ground rows or between platens.
@@ -154,7 +269,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, double* mean_diame
   solver::Assembly a = structures::triangular_block(nx, nz, d, support);
   if (auto v = s.optional("thickness")) a.thickness = v->quantity_positive(D::length);
   *mean_diameter = d;
-  *packing_kind = "triangular";
+  *packing_spec = structures::PackingSpec::triangular_lattice(d);
   return a;
 }
 
@@ -168,31 +283,58 @@ MaterialFile read_inline_material(const Node& n, double thickness) {
   return m;
 }
 
-// A material is a path to a material.yaml, or an inline map of micro-parameters; either may
-// be a map {file: ..., stiffness_scale: k} to scale the springs (e.g. steel = 15 × concrete).
-solver::Material read_material(const Node& n, double thickness, double mean_diameter, const std::string& packing,
-                               std::string* name, std::vector<std::string>* warnings) {
+const char* kind_name(structures::PackingKind k) {
+  return k == structures::PackingKind::triangular ? "triangular" : "random";
+}
+
+// How a mix would be calibrated on this packing (the fix named in a packing mismatch).
+std::string gravel_for(const structures::PackingSpec& p) {
+  char buf[160];
+  if (p.kind == structures::PackingKind::triangular)
+    std::snprintf(buf, sizeof buf, "gravel: {packing: triangular, diameter: %.4g mm}", p.diameter * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "gravel: {min_diameter: %.4g mm, max_diameter: %.4g mm}", p.sizes.smallest() * 1e3,
+                  p.sizes.largest() * 1e3);
+  return buf;
+}
+
+// The solver material of one source for a structure of thickness t, member disc size
+// mean_diameter and packing `packing`.
+solver::Material read_material(MaterialSource& src, double thickness, double mean_diameter,
+                               const structures::PackingSpec& packing, const ScenarioOptions& options,
+                               std::vector<std::string>* warnings) {
+  src.load();
+  const Node& n = src.node;
+  const std::string kind = kind_name(packing.kind);
   MaterialFile file;
-  double scale = 1.0;
-  if (n.is_scalar()) {
-    file = load_material_file(n.resolve_path(n.text()));
-    *name = file.name.empty() ? n.text() : file.name;
-  } else if (n.has("file")) {
-    n.allow_only({"file", "stiffness_scale"});
-    file = load_material_file(n["file"].resolve_path(n["file"].text()));
-    if (auto v = n.optional("stiffness_scale")) scale = v->positive();
-    *name = file.name.empty() ? n["file"].text() : file.name;
-  } else {
+  double used_diameter = mean_diameter;
+  if (src.kind == MaterialSource::Kind::inline_micro) {
     file = read_inline_material(n, thickness);
-    *name = n.path();
+  } else if (src.kind == MaterialSource::Kind::mix) {
+    // Calibrated on this very packing and disc size: nothing to adapt but the thickness.
+    const CachedMaterial c = cached_mix_material(src.path, packing, options.cache_dir, options.calibration_threads,
+                                                 options.note);
+    file = c.file;
+    used_diameter = file.mean_diameter;
+  } else {
+    file = src.file;
+    // A member is built from the packing its material was calibrated on; steel (a bar is a chain
+    // of discs in any packing, fitted in tension only) is adapted to the lattice with a warning.
+    if (file.packing != "any" && file.packing != kind && !src.tension_only() && !options.allow_uncalibrated) {
+      const Node where = n.is_scalar() ? n : n["file"];
+      where.fail("expected a material calibrated on a " + kind + " packing (structure.packing), got " + where.text() +
+                 ", calibrated on a " + file.packing + " packing (its calibrated_at.packing); calibrate the mix on " +
+                 "this packing (mix.yaml " + gravel_for(packing) + ", then mdem calibrate), give the mix.yaml here " +
+                 "to calibrate it on the fly, or run with --allow-uncalibrated");
+    }
   }
   std::vector<std::string> w;
-  solver::Material m = material_for(file, thickness, mean_diameter, packing, &w);
+  solver::Material m = material_for(file, thickness, used_diameter, kind, &w);
   for (auto& s : w) warnings->push_back(n.path() + ": " + s);
-  m.kn_pore *= scale;
-  m.ks_pore *= scale;
-  m.kn_contact *= scale;
-  m.ks_contact *= scale;
+  m.kn_pore *= src.stiffness_scale;
+  m.ks_pore *= src.stiffness_scale;
+  m.kn_contact *= src.stiffness_scale;
+  m.ks_contact *= src.stiffness_scale;
   return m;
 }
 
@@ -259,7 +401,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   return ts;
 }
 
-Scenario read(const Node& root, const std::string& text) {
+Scenario read(const Node& root, const std::string& text, const ScenarioOptions& options) {
   root.allow_only({"name", "seed", "structure", "materials", "load", "duration", "time_step", "damping", "output",
                    "threads"});
   Scenario sc;
@@ -271,24 +413,30 @@ Scenario read(const Node& root, const std::string& text) {
     if (seed < 0) v->fail("expected a non-negative whole number");
     model.settings.seed = static_cast<uint64_t>(seed);
   }
+  // The materials first: a packing without `kind` is the one they were calibrated on.
+  const Node mats = root["materials"];
+  if (!mats.is_map()) mats.fail("expected a map of division name → material");
+  std::vector<MaterialSource> sources;
+  for (const auto& [key, node] : mats.entries()) sources.emplace_back(node);
+
   double mean_diameter = 0.0;
-  std::string packing;  // the materials are adapted to it (a lattice has its own spring relations)
+  structures::PackingSpec packing;  // the materials are checked against it (and adapted, if allowed)
   try {
-    model.assembly = read_structure(root["structure"], model.settings.seed, &mean_diameter, &packing);
+    model.assembly = read_structure(root["structure"], model.settings.seed, sources, &mean_diameter, &packing);
   } catch (const InputError& e) {
     rethrow_located(root, e, {{"packing", "structure.packing"}, {"region", "structure"}, {"block", "structure"}});
   }
   const double t = model.assembly.thickness;
 
   // Materials per division: its own name, else `rebar`→`steel`, else `concrete`/`default`.
-  const Node mats = root["materials"];
-  if (!mats.is_map()) mats.fail("expected a map of division name → material");
   std::vector<std::pair<std::string, solver::Material>> cache;
   auto material_named = [&](const std::string& key) -> const solver::Material& {
     for (auto& [k, m] : cache)
       if (k == key) return m;
-    std::string name;
-    cache.emplace_back(key, read_material(mats[key], t, mean_diameter, packing, &name, &sc.warnings));
+    const auto entries = mats.entries();
+    std::size_t at = 0;
+    while (entries[at].first != key) ++at;
+    cache.emplace_back(key, read_material(sources[at], t, mean_diameter, packing, options, &sc.warnings));
     return cache.back().second;
   };
   for (const auto& division : model.assembly.division_names) {
@@ -409,16 +557,16 @@ Scenario read(const Node& root, const std::string& text) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const ScenarioOptions& options) {
   const Node root = Node::load_file(path);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  return read(root, text.str());
+  return read(root, text.str(), options);
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& name) {
-  return read(Node::load_string(text, name), text);
+Scenario load_scenario_text(const std::string& text, const std::string& name, const ScenarioOptions& options) {
+  return read(Node::load_string(text, name), text, options);
 }
 
 }  // namespace mdem::app

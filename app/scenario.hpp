@@ -1,6 +1,7 @@
 // scenario.yaml → a solver Model: structure template, materials, load, duration, output
 // (docs/input-format.md, "scenario.yaml"). The only place that turns a scenario file into objects.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,22 @@ struct Scenario {
   std::vector<std::string> warnings;        // said once at start (e.g. particle size ≠ calibration size)
 };
 
+struct ScenarioOptions {
+  // A material used on another packing kind than the one it was calibrated on is an input
+  // error unless this is set (`mdem run --allow-uncalibrated`); then it is adapted as before and
+  // the warning kept in Scenario::warnings.
+  bool allow_uncalibrated = false;
+  // Where calibrations of mix.yaml materials are cached; empty: $XDG_CACHE_HOME/mdem, else
+  // ~/.cache/mdem (material_cache.hpp).
+  std::string cache_dir;
+  int calibration_threads = 1;  // threads of an on-the-fly calibration
+  // Says which cached material is used, or that one is being made (mdem run: stderr).
+  std::function<void(const std::string&)> note;
+};
+
 // Reads and validates the whole file; any problem is an mdem::InputError naming
 // file:line:column and the key.
-Scenario load_scenario(const std::string& path);
-Scenario load_scenario_text(const std::string& text, const std::string& name);
+Scenario load_scenario(const std::string& path, const ScenarioOptions& options = {});
+Scenario load_scenario_text(const std::string& text, const std::string& name, const ScenarioOptions& options = {});
 
 }  // namespace mdem::app

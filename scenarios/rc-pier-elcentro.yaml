@@ -10,7 +10,7 @@ structure:
   packing: {kind: triangular, diameter: 100 mm}   # coarse, so the whole 40 s record runs in minutes
   rebars: {length: long, count: 2, cover: 150 mm}
 materials:
-  concrete: ../materials/c30.material.yaml
+  concrete: ../materials/c30-triangular.material.yaml
   rebar: ../materials/steel.material.yaml      # B500, E = 200 GPa
 load:
   gravity: on

@@ -12,11 +12,14 @@ structure:
   thickness: 0.3 m
   packing: {kind: triangular, diameter: 50 mm}
 materials:
-  concrete: ../../materials/c30.material.yaml
+  concrete: ../../materials/c30-triangular.material.yaml
 load:
   gravity: on
   gravity_ramp: 20 ms
-  top_mass: 2000 kg             # slab on the beam (2 t over this 0.3 m slice)
+  # Slab on the beam: 1 t over this 0.3 m slice. With 2 t the lattice-calibrated C30 (f'c 30 MPa,
+  # f_t 2.9 MPa on this lattice) cracks through the beam near mid-span during the pulse as well;
+  # the material adapted from the random calibration had been about three times as cohesive.
+  top_mass: 1000 kg
   ground_motion: {apply: body, kind: impulse, shape: half_sine, amplitude: 1.5 g, duration: 50 ms, start: 30 ms}
 duration: 0.3 s
 damping: {ratio: 0.02, frequency: 5 Hz}

@@ -9,7 +9,7 @@ structure:
   thickness: 0.2 m
   packing: {kind: triangular, diameter: 60 mm}
 materials:
-  wall: ../../materials/brick-masonry.material.yaml
+  wall: ../../materials/brick-masonry-triangular.material.yaml
 load:
   gravity: on
   gravity_ramp: 20 ms

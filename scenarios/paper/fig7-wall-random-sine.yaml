@@ -7,7 +7,9 @@ structure:
   width: 3.0 m
   height: 2.4 m
   thickness: 0.2 m
-  packing: {kind: random, min_diameter: 45 mm, max_diameter: 75 mm}
+  # The masonry's calibrated grading (5 to 10 mm around a 7.46 mm mean) scaled to a 60 mm mean:
+  # random, 40.2 to 80.4 mm (docs/input-format.md, "Packing").
+  packing: {diameter: 60 mm}
 materials:
   wall: ../../materials/brick-masonry.material.yaml
 load:

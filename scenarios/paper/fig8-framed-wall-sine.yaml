@@ -13,8 +13,8 @@ structure:
   packing: {kind: triangular, diameter: 60 mm}
   wall_frame_joint: none
 materials:
-  wall: ../../materials/brick-masonry.material.yaml
-  concrete: ../../materials/c30.material.yaml
+  wall: ../../materials/brick-masonry-triangular.material.yaml
+  concrete: ../../materials/c30-triangular.material.yaml
 load:
   gravity: on
   gravity_ramp: 20 ms

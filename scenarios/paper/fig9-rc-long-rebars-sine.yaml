@@ -11,7 +11,7 @@ structure:
   packing: {kind: triangular, diameter: 50 mm}
   rebars: {length: long, count: 2, cover: 125 mm}
 materials:
-  concrete: ../../materials/c30.material.yaml
+  concrete: ../../materials/c30-triangular.material.yaml
   rebar: {file: ../../materials/steel.material.yaml, stiffness_scale: 2.475}   # paper: E = 15 × E_c = 495 GPa
 load:
   gravity: on

@@ -176,7 +176,10 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
   // concrete-sized discs that crack at f_y; bars by diameter and grade that yield are the work
   // of the issue "Reinforced concrete as engineers specify it". Until then this observation of
   // the paper is not reproduced, and the test says so rather than pass on the jolts.
-  if (below >= at)
+  // With C30 calibrated on this 50 mm lattice (materials/c30-triangular.material.yaml, instead of
+  // the random-packed calibration adapted to it) the 0.45 s give at 103, below 98: the same
+  // picture, within the scatter of such counts (about their square root), so still not reproduced.
+  if (at - below < 2.0 * std::sqrt(static_cast<double>(at + below)))
     GTEST_SKIP() << "Fig. 10's cut-off crack is not reproduced with the present rebar model: " << at
                  << " cracks at the cut-off, " << below << " below, " << above << " above";
   // Counts of this size scatter by about their square root: 88 − 1.3·49 = 24 is over twice

@@ -1,12 +1,14 @@
-// What a run warned of at its start (here: a material calibrated at another particle size and
-// packing) travels with its results: `mdem run` keeps it in /meta/warnings of run.h5, and
-// `mdem report` lists it under Notes, so a report never says "none" over a caveat.
+// What a run warned of at its start (here: a material calibrated at another particle size and on
+// another packing, run with --allow-uncalibrated) travels with its results: `mdem run` keeps it
+// in /meta/warnings of run.h5, and `mdem report` lists it under Notes, so a report never says
+// "none" over a caveat.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reports/run_file.hpp"
@@ -36,14 +38,30 @@ std::vector<std::string> warnings_in(const std::string& text) {
 
 TEST(RunWarnings, KeptInTheRunFileAndShownInTheReport) {
   test::ScratchDir dir;
-  const std::string scenario = std::string(MDEM_SOURCE_DIR) + "/scenarios/paper/fig10-rc-short-rebars-sine.yaml";
+  // Fig. 10 with the concrete calibrated on a random 5–10 mm packing, on the pier's 50 mm lattice.
+  const std::string src = std::string(MDEM_SOURCE_DIR);
+  std::string text = read_text(src + "/scenarios/paper/fig10-rc-short-rebars-sine.yaml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"../../materials/c30-triangular.material.yaml",
+                                                                     src + "/materials/c30.material.yaml"},
+                                 {"../../materials/steel.material.yaml", src + "/materials/steel.material.yaml"}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const std::string scenario = (dir / "fig10-random-c30.yaml").string();
+  std::ofstream(scenario) << text;
   const std::string run = (dir / "run.h5").string();
-  const std::string cmd = std::string(MDEM_BINARY) + " run " + scenario + " --duration 0.001 --threads 1 -o " + run +
-                          " > " + (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
+  const std::string cmd = std::string(MDEM_BINARY) + " run " + scenario +
+                          " --allow-uncalibrated --duration 0.001 --threads 1 -o " + run + " > " +
+                          (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "err.txt");
   const std::vector<std::string> said = warnings_in(read_text(dir / "err.txt"));
-  // The bundled concrete was calibrated on a random 5–10 mm packing; the pier is a 50 mm lattice.
-  ASSERT_GE(said.size(), 2u) << read_text(dir / "err.txt");
+  // The concrete: another packing and another particle size; the steel likewise.
+  ASSERT_GE(said.size(), 3u) << read_text(dir / "err.txt");
+  bool packing = false;
+  for (const auto& w : said)
+    packing = packing || w.rfind("materials.concrete: calibrated on a random packing, used on a triangular one", 0) == 0;
+  EXPECT_TRUE(packing) << read_text(dir / "err.txt");
 
   const reports::RunFile file(run);
   EXPECT_EQ(file.meta().warnings, said);  // every one, word for word, in the order said
@@ -54,4 +72,5 @@ TEST(RunWarnings, KeptInTheRunFileAndShownInTheReport) {
   const std::string html = read_text(dir / "report" / "report.html");
   EXPECT_EQ(html.find("<p class=\"note\">none</p>"), std::string::npos) << "Notes says none";
   EXPECT_NE(html.find("The run warned: materials.concrete: calibrated at particle size"), std::string::npos);
+  EXPECT_NE(html.find("The run warned: materials.concrete: calibrated on a random packing"), std::string::npos);
 }

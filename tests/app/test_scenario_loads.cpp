@@ -23,7 +23,7 @@ std::string block(const std::string& concrete, const std::string& load) {
          "duration: 1 ms\n";
 }
 
-const std::string kC30 = std::string(MDEM_SOURCE_DIR) + "/materials/c30.material.yaml";
+const std::string kC30 = std::string(MDEM_SOURCE_DIR) + "/materials/c30-triangular.material.yaml";  // the block is a lattice
 
 double free_mass(const solver::Simulation& sim) {
   double m = 0.0;

@@ -1,0 +1,139 @@
+// A mix.yaml as a member's material: `mdem run` calibrates it for the member's packing and disc
+// size and keeps the result under $XDG_CACHE_HOME/mdem (app/material_cache.hpp). A tiny mix (one
+// seed, a 5 × 8 disc specimen) calibrates in seconds.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/material_cache.hpp"
+#include "app/mix_file.hpp"
+#include "scratch_dir.hpp"
+
+using namespace mdem;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kTinyMix =
+    "mix: tiny\n"
+    "youngs_modulus: 30 GPa\n"
+    "poisson_ratio: 0.2\n"
+    "density: 2400 kg/m3\n"
+    "compressive_strength: 30 MPa\n"
+    "tensile_strength: 3 MPa\n"
+    "gravel: {packing: triangular, diameter: 10 mm}\n"
+    "specimen: {width: 50 mm, height: 80 mm, thickness: 100 mm}\n"
+    "seeds: [1]\n";
+
+// A lattice block of 10 mm discs between platens made of the mix.
+const std::string kScenario =
+    "name: mix as material\n"
+    "structure: {template: block, nx: 8, nz: 8, diameter: 10 mm, thickness: 0.1 m, support: platens}\n"
+    "materials: {concrete: tiny.mix.yaml}\n"
+    "load: {gravity: off, platen: {velocity: 0.1 m/s}}\n"
+    "duration: 0.1 ms\n";
+
+// The complete entries (folders not ending in .partial) of a cache folder.
+std::vector<fs::path> entries(const fs::path& cache) {
+  std::vector<fs::path> out;
+  if (!fs::exists(cache)) return out;
+  for (const auto& e : fs::directory_iterator(cache))
+    if (e.is_directory() && e.path().extension() != ".partial") out.push_back(e.path());
+  return out;
+}
+
+// `mdem run` with XDG_CACHE_HOME and HOME in the scratch folder; stderr in *err.
+int run_with_cache(const test::ScratchDir& dir, std::string* err) {
+  const std::string cmd = "XDG_CACHE_HOME=" + (dir / "xdg").string() + " HOME=" + (dir / "home").string() + " " +
+                          std::string(MDEM_BINARY) + " run " + (dir / "s.yaml").string() + " -q --threads 1 -o " +
+                          (dir / "run.h5").string() + " > " + (dir / "out.txt").string() + " 2> " +
+                          (dir / "err.txt").string();
+  const int status = std::system(cmd.c_str());
+  *err = read_text(dir / "err.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+// First run: one entry made (and said so); second run: the same entry, not recalibrated (its
+// material.yaml untouched, stderr says "cached"); a changed mix: a second entry. All under
+// $XDG_CACHE_HOME/mdem, nothing under $HOME/.cache.
+TEST(MaterialCache, MixMaterialIsCalibratedOnceAndReused) {
+  test::ScratchDir dir;
+  std::ofstream(dir / "tiny.mix.yaml") << kTinyMix;
+  std::ofstream(dir / "s.yaml") << kScenario;
+  const fs::path cache = dir / "xdg" / "mdem";
+
+  std::string err;
+  ASSERT_EQ(run_with_cache(dir, &err), 0) << err;
+  EXPECT_NE(err.find("calibrating " + (dir / "tiny.mix.yaml").string() + " on a triangular lattice of 10 mm discs"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("virtual tests"), std::string::npos) << err;
+  std::vector<fs::path> made = entries(cache);
+  ASSERT_EQ(made.size(), 1u) << err;
+  const fs::path material = made[0] / "material.yaml";
+  ASSERT_TRUE(fs::exists(material));
+  EXPECT_FALSE(fs::exists(made[0] / "calibration.journal")) << "the journal goes once the entry is complete";
+  EXPECT_FALSE(fs::exists(dir / "home" / ".cache")) << "XDG_CACHE_HOME wins over HOME";
+  const auto written = fs::last_write_time(material);
+  const std::string content = read_text(material);
+  EXPECT_NE(content.find("packing: triangular"), std::string::npos);
+  EXPECT_NE(content.find("mean_diameter: 0.01 m"), std::string::npos) << "calibrated at the member's disc size";
+
+  ASSERT_EQ(run_with_cache(dir, &err), 0) << err;
+  EXPECT_NE(err.find("using cached material " + material.string()), std::string::npos) << err;
+  EXPECT_EQ(err.find("calibrating"), std::string::npos) << err;
+  EXPECT_EQ(entries(cache).size(), 1u);
+  EXPECT_EQ(fs::last_write_time(material), written) << "not recalibrated";
+  EXPECT_EQ(read_text(material), content);
+
+  // Another tensile strength: another key, another entry; the first stays.
+  std::string changed = kTinyMix;
+  changed.replace(changed.find("3 MPa"), 5, "2.8 MPa");
+  std::ofstream(dir / "tiny.mix.yaml") << changed;
+  ASSERT_EQ(run_with_cache(dir, &err), 0) << err;
+  EXPECT_NE(err.find("calibrating"), std::string::npos) << err;
+  EXPECT_EQ(entries(cache).size(), 2u);
+  EXPECT_EQ(fs::last_write_time(material), written);
+}
+
+// The key: the mix's bytes, the packing, the member's disc size and grading relative to it, and
+// the physics version; the calibration's specimen keeps the mix's size in disc diameters.
+TEST(MaterialCache, KeyAndScaledSpecimen) {
+  const calibrate::Mix mix = app::parse_mix(kTinyMix, "tiny.mix.yaml");
+  const auto lattice10 = structures::PackingSpec::triangular_lattice(0.010);
+  const auto lattice20 = structures::PackingSpec::triangular_lattice(0.020);
+  const auto random = structures::PackingSpec::random_sizes(0.008, 0.012);
+  const auto random_wide = structures::PackingSpec::random_sizes(0.006, 0.014);
+  const uint64_t k = app::cache_key(kTinyMix, lattice10);
+  EXPECT_EQ(app::cache_key(kTinyMix, lattice10), k);
+  EXPECT_NE(app::cache_key(kTinyMix + "# a comment\n", lattice10), k);
+  EXPECT_NE(app::cache_key(kTinyMix, lattice20), k);
+  EXPECT_NE(app::cache_key(kTinyMix, random), k);
+  EXPECT_NE(app::cache_key(kTinyMix, random_wide), app::cache_key(kTinyMix, random));  // same mean, other grading
+
+  const calibrate::Mix at20 = app::mix_for_packing(mix, lattice20);
+  EXPECT_TRUE(at20.specimen.triangular);
+  EXPECT_DOUBLE_EQ(at20.specimen.diameter, 0.020);
+  EXPECT_DOUBLE_EQ(at20.specimen.width, 0.100);   // 5 diameters, as the mix
+  EXPECT_DOUBLE_EQ(at20.specimen.height, 0.160);  // 8 diameters
+  EXPECT_DOUBLE_EQ(at20.specimen.thickness, mix.specimen.thickness);
+  const calibrate::Mix rnd = app::mix_for_packing(mix, random);
+  EXPECT_FALSE(rnd.specimen.triangular);
+  EXPECT_DOUBLE_EQ(rnd.specimen.sizes.min_diameter, 0.008);
+  EXPECT_DOUBLE_EQ(rnd.specimen.sizes.max_diameter, 0.012);
+  EXPECT_DOUBLE_EQ(rnd.specimen.width, 0.050);  // mean 10 mm, as the mix's lattice
+}
