@@ -43,9 +43,11 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   Calibrate.SaysPlainlyWhenTheRatioIsOutOfReach
   # `mdem calibrate` end to end on a tiny mix: 10 s / 112 s.
   CalibrateCommand.WritesMaterialAndCurves
-  # Two on-the-fly calibrations of a tiny mix through `mdem run`: 4 s in Release; not timed
-  # sanitized, where CalibrateCommand.WritesMaterialAndCurves takes 11 times as long.
+  # On-the-fly calibrations of a tiny mix through `mdem run` (two; one killed and resumed):
+  # 4 s and 2.5 s in Release; not timed sanitized, where CalibrateCommand.WritesMaterialAndCurves
+  # takes 11 times as long.
   MaterialCache.MixMaterialIsCalibratedOnceAndReused
+  MaterialCache.KilledCalibrationLeavesNoEntryAndResumesFromItsJournal
   # Compression and tension to the peak on three specimens, twice: 18 s / 237 s.
   VirtualTest.HalvingTheLoadingRateChangesThePeakByLessThanTwoPercent
   # 100 000 steps of a 1000-disc lattice: 6 s / 121 s.

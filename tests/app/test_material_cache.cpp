@@ -2,8 +2,13 @@
 // size and keeps the result under $XDG_CACHE_HOME/mdem (app/material_cache.hpp). A tiny mix (one
 // seed, a 5 × 8 disc specimen) calibrates in seconds.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -65,7 +70,59 @@ int run_with_cache(const test::ScratchDir& dir, std::string* err) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Starts the same `mdem run` as run_with_cache in the background (stdout and stderr to a file).
+pid_t spawn_with_cache(const test::ScratchDir& dir) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd = "XDG_CACHE_HOME=" + (dir / "xdg").string() + " HOME=" + (dir / "home").string() +
+                            " exec " + std::string(MDEM_BINARY) + " run " + (dir / "s.yaml").string() +
+                            " -q --threads 1 -o " + (dir / "run.h5").string() + " > " +
+                            (dir / "killed.txt").string() + " 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
 }  // namespace
+
+// Killed (SIGKILL) while it calibrates: no entry is left that a later run would trust, only the
+// .partial folder with the journal of the finished virtual tests; the next run recalls them and
+// completes the entry.
+TEST(MaterialCache, KilledCalibrationLeavesNoEntryAndResumesFromItsJournal) {
+  test::ScratchDir dir;
+  std::ofstream(dir / "tiny.mix.yaml") << kTinyMix;
+  std::ofstream(dir / "s.yaml") << kScenario;
+  const fs::path cache = dir / "xdg" / "mdem";
+  const pid_t pid = spawn_with_cache(dir);
+  // The journal starts with an 8-byte magic; more means a virtual test has been recorded.
+  fs::path journal;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (journal.empty() && std::chrono::steady_clock::now() < until) {
+    std::error_code ec;
+    if (fs::exists(cache, ec))
+      for (const auto& e : fs::directory_iterator(cache, ec))
+        if (e.path().extension() == ".partial" && fs::exists(e.path() / "calibration.journal", ec) &&
+            fs::file_size(e.path() / "calibration.journal", ec) > 8)
+          journal = e.path() / "calibration.journal";
+    if (journal.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_FALSE(journal.empty()) << read_text(dir / "killed.txt");
+  if (!entries(cache).empty()) GTEST_SKIP() << "the calibration finished before the kill; nothing to resume";
+  ASSERT_TRUE(WIFSIGNALED(status)) << read_text(dir / "killed.txt");
+  EXPECT_TRUE(fs::exists(journal));
+
+  std::string err;
+  ASSERT_EQ(run_with_cache(dir, &err), 0) << err;
+  EXPECT_NE(err.find("resuming: "), std::string::npos) << err;
+  EXPECT_NE(err.find("finished virtual tests in " + journal.string() + " are recalled"), std::string::npos) << err;
+  ASSERT_EQ(entries(cache).size(), 1u);
+  EXPECT_TRUE(fs::exists(entries(cache)[0] / "material.yaml"));
+  EXPECT_FALSE(fs::exists(journal.parent_path())) << "the .partial folder became the entry";
+}
 
 // First run: one entry made (and said so); second run: the same entry, not recalibrated (its
 // material.yaml untouched, stderr says "cached"); a changed mix: a second entry. All under
