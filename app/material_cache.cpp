@@ -1,6 +1,8 @@
 // On-the-fly calibration of a mix.yaml material and its cache (see material_cache.hpp).
 #include "app/material_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -46,6 +48,26 @@ std::string describe(const structures::PackingSpec& p) {
   if (!p.sizes.grading_diameter.empty()) s += " by its sieve curve";
   return s;
 }
+
+// An exclusive lock on <cache>/<key>.lock for as long as it lives: two runs that need the same
+// entry do not calibrate into one journal; the second waits, then finds the entry made.
+class EntryLock {
+ public:
+  EntryLock(const fs::path& path, const std::function<void(const std::string&)>& say) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(path.string() + ": cannot create the cache lock (is the cache folder writable?)");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      say("waiting for another mdem run that is making the same material (" + path.string() + ")");
+      ::flock(fd_, LOCK_EX);
+    }
+  }
+  ~EntryLock() { ::close(fd_); }  // closing releases the lock
+  EntryLock(const EntryLock&) = delete;
+  EntryLock& operator=(const EntryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 }  // namespace
 
@@ -110,12 +132,18 @@ CachedMaterial cached_mix_material(const std::string& mix_path, const structures
 
   CachedMaterial out;
   // Only a renamed (complete) entry is trusted; a .partial folder holds at most a journal.
-  if (fs::exists(material)) {
+  const auto cached = [&] {
     out.file = load_material_file(material);
     out.path = material;
     say("using cached material " + material + " (" + mix_path + " calibrated on " + describe(member) + ")");
     return out;
-  }
+  };
+  if (fs::exists(material)) return cached();
+  std::error_code ec;
+  fs::create_directories(root, ec);
+  if (ec) throw InputError(root.string() + ": cannot create the cache folder (" + ec.message() + ")");
+  const EntryLock lock(root / (std::string(hex) + ".lock"), say);
+  if (fs::exists(material)) return cached();  // made by the run we waited for
 
   const calibrate::Mix at = mix_for_packing(mix, member);
   // Discs per specimen ≈ φ·W·H / (π d²/4); about 25 virtual tests per seed (the bundled C30 mix:
@@ -129,7 +157,6 @@ CachedMaterial cached_mix_material(const std::string& mix_path, const structures
   std::snprintf(estimate, sizeof estimate,
                 "about %.0f virtual tests on ~%.0f discs each, roughly %.0f s on %d thread(s)", tests, discs,
                 std::max(1.0, seconds), std::max(1, threads));
-  std::error_code ec;
   fs::create_directories(partial, ec);
   if (ec) throw InputError(partial.string() + ": cannot create the cache folder (" + ec.message() + ")");
   say("calibrating " + mix_path + " on " + describe(member) + " (specimen " + mm(at.specimen.width) + " x " +

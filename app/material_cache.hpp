@@ -33,7 +33,8 @@ struct CachedMaterial {
 
 // The material of `mix_path` calibrated for `member`: the cached entry <cache_dir>/<key>/ when
 // there is one, else a calibration (journal in <cache_dir>/<key>.partial/, which an interrupted
-// run resumes), written there and renamed to <key>/ once complete. `note` receives one line
+// run resumes), written there and renamed to <key>/ once complete. <key>.lock keeps two runs from
+// calibrating the same entry at once (the second waits, then uses the first's). `note` receives one line
 // saying which cached material is used, or what is being calibrated and roughly how long it takes.
 CachedMaterial cached_mix_material(const std::string& mix_path, const structures::PackingSpec& member,
                                    const std::string& cache_dir, int threads,
