@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 
 #include "app/material_cache.hpp"
 #include "app/mix_file.hpp"
+#include "app/scenario.hpp"
 #include "scratch_dir.hpp"
 
 using namespace mdem;
@@ -193,4 +195,46 @@ TEST(MaterialCache, KeyAndScaledSpecimen) {
   EXPECT_DOUBLE_EQ(rnd.specimen.sizes.min_diameter, 0.008);
   EXPECT_DOUBLE_EQ(rnd.specimen.sizes.max_diameter, 0.012);
   EXPECT_DOUBLE_EQ(rnd.specimen.width, 0.050);  // mean 10 mm, as the mix's lattice
+}
+
+// `packing: {diameter: D}` with a mix material: the mix's gravel scaled by D / (its mean), for the
+// member and for the calibration alike (8–10 mm at D = 18 mm: 16–20 mm), the specimen scaled by
+// the same factor (50 × 80 mm → 100 × 160 mm); the material is used at the size it was
+// calibrated at, so there is nothing to warn of.
+TEST(MaterialCache, DefaultPackingOfAMixIsItsGradingScaled) {
+  test::ScratchDir dir;
+  std::string mix = kTinyMix;
+  mix.replace(mix.find("{packing: triangular, diameter: 10 mm}"), 38, "{min_diameter: 8 mm, max_diameter: 10 mm}");
+  std::ofstream(dir / "random.mix.yaml") << mix;
+  const std::string scenario =
+      "structure: {template: specimen, width: 100 mm, height: 200 mm, thickness: 100 mm, packing: {diameter: 18 mm}}\n"
+      "materials: {concrete: random.mix.yaml}\n"
+      "load: {gravity: off, platen: {velocity: 0.1 m/s}}\n"
+      "duration: 0.1 ms\n";
+  app::ScenarioOptions options;
+  options.cache_dir = (dir / "cache").string();
+  std::vector<std::string> notes;
+  options.note = [&](const std::string& s) { notes.push_back(s); };
+  const app::Scenario sc = app::load_scenario_text(scenario, (dir / "s.yaml").string(), options);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("on a random packing of 16 mm to 20 mm discs (mean 18 mm) (specimen 100 mm x 160 mm"),
+            std::string::npos)
+      << notes[0];
+  const solver::Assembly& a = sc.model.assembly;
+  const int32_t specimen = static_cast<int32_t>(
+      std::find(a.division_names.begin(), a.division_names.end(), "specimen") - a.division_names.begin());
+  int n = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a.division[k] == specimen) {
+      EXPECT_GE(2.0 * a.radius[k], 0.016 * (1 - 1e-9));
+      EXPECT_LE(2.0 * a.radius[k], 0.020 * (1 + 1e-9));
+      ++n;
+    }
+  EXPECT_GT(n, 40);
+  EXPECT_TRUE(sc.warnings.empty()) << sc.warnings.front();
+  const std::vector<fs::path> made = entries(dir / "cache");
+  ASSERT_EQ(made.size(), 1u);
+  const std::string text = read_text(made[0] / "material.yaml");
+  EXPECT_NE(text.find("packing: random"), std::string::npos);
+  EXPECT_NE(text.find("specimen: {width: 0.1 m, height: 0.16 m}"), std::string::npos) << text;
 }
