@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <thread>
 #include <filesystem>
@@ -97,15 +98,24 @@ TEST(MaterialCache, KilledCalibrationLeavesNoEntryAndResumesFromItsJournal) {
   std::ofstream(dir / "s.yaml") << kScenario;
   const fs::path cache = dir / "xdg" / "mdem";
   const pid_t pid = spawn_with_cache(dir);
-  // The journal starts with an 8-byte magic; more means a virtual test has been recorded.
+  // Wait for one whole journal record (calibrate/journal.cpp: an 8-byte magic, then
+  // [u64 payload size][u64 key][payload][u64 checksum]): a record cut by the kill is dropped.
+  const auto one_record = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    char head[16];
+    if (!in.read(head, sizeof head)) return false;
+    uint64_t payload = 0;
+    std::memcpy(&payload, head + 8, 8);
+    std::error_code ec;
+    return fs::file_size(p, ec) >= 32 + payload;
+  };
   fs::path journal;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (journal.empty() && std::chrono::steady_clock::now() < until) {
     std::error_code ec;
     if (fs::exists(cache, ec))
       for (const auto& e : fs::directory_iterator(cache, ec))
-        if (e.path().extension() == ".partial" && fs::exists(e.path() / "calibration.journal", ec) &&
-            fs::file_size(e.path() / "calibration.journal", ec) > 8)
+        if (e.path().extension() == ".partial" && one_record(e.path() / "calibration.journal"))
           journal = e.path() / "calibration.journal";
     if (journal.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
