@@ -31,8 +31,8 @@ int demo_command(const DemoArgs& args) {
   run.threads = args.threads > 0 ? args.threads : omp_get_num_procs();
   run.duration = args.duration;
   std::cout << "mdem demo: " << run.scenario << " (material "
-            << (root / "materials/c30-triangular.material.yaml").string()
-            << ", calibrated on the pier's triangular packing by `mdem calibrate materials/c30-triangular.mix.yaml`)\n";
+            << (root / "materials/c30.material.yaml").string()
+            << ", calibrated on the pier's random packing by `mdem calibrate materials/c30.mix.yaml`)\n";
   const int status = run_command(run);
   if (status != 0) return status;
   reports::ReportOptions opt;

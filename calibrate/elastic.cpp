@@ -147,7 +147,7 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log)
 double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
                          double kn_pore, double strain_limit, double reference_strain) {
   if (!(fracture_energy > 0.0) || !(bond_density > 0.0) || !(kn_pore > 0.0) || !(strain_limit > 0.0)) return 0.0;
-  const double relative = reference_strain > 0.0 ? reference_strain / strain_limit : 1.0;
+  const double relative = reference_strain > 0.0 ? strain_limit / reference_strain : 1.0;
   return crack_factor * relative * std::numbers::pi * fracture_energy * thickness /
          (bond_density * kn_pore * strain_limit);
 }

@@ -104,7 +104,7 @@ struct ElasticInput {
   // straight crack through a network of bond density S releases a·G_f per unit area.
   double fracture_energy = 0.0;
   double crack_factor = 1.0;
-  // ε_ref = f_t/E of the mix: a is taken relative to ε_ref/(β − 1) (0: not), see softening_opening.
+  // ε_ref = f_t/E of the mix: u_f uses it in place of β − 1 (0: β − 1), see softening_opening.
   double crack_strain = 0.0;
   double pore_friction = 0.5;     // μ of eq. 7
   double contact_friction = 0.5;  // μ_c of element springs
@@ -122,10 +122,12 @@ solver::Material material_from_elastic(const ElasticInput& in, std::string* log 
 // S = ΣL²/A); W = ½·k_n,p·(β − 1)·L·u_f gives u_f, the same for every L (crack band).
 // The crack factor stands for what a straight cut leaves out: cracks meander and a process zone
 // of partly softened springs surrounds them, wider when the springs are more ductile (u_f/u₀
-// larger). Measured, the work of fracture at a fixed factor grows as 1/(β − 1) (C30: ×1.7 when β − 1
-// fell from 8.8e-5 to 5.5e-5), so with reference_strain > 0 the factor is taken relative to
-// reference_strain/(β − 1): u_f = a·(ε_ref/(β − 1))·π·G_f·t/(S·k_n,p·(β − 1)), and a tuned at one β
-// holds at another (docs/calibration.md, "Fracture energy").
+// larger). Measured on the virtual tension test, the work of fracture follows u_f itself rather
+// than W (C30: ×1.7 when β − 1 fell from 8.8e-5 to 5.5e-5 and u_f rose by as much at a fixed
+// factor; C50: ×2.3 for u_f ×2.6), so with reference_strain > 0 the strain in the relation is that
+// fixed reference (the mix's f_t/E) instead of β − 1: u_f = a·π·G_f·t/(S·k_n,p·ε_ref), which does
+// not move when the strength fit moves β, and a tuned at one β holds at another
+// (docs/calibration.md, "Fracture energy").
 double softening_opening(double fracture_energy, double crack_factor, double thickness, double bond_density,
                          double kn_pore, double strain_limit, double reference_strain = 0.0);
 

@@ -3,67 +3,72 @@
 material: "C30/37"
 micro:
   density: 2400 kg/m3
-  packing_fraction: 0.8198958442
-  kn_contact: 482182391.9 N/m
-  ks_contact: 179674634.6 N/m
-  kn_pore: 1928729568 N/m
-  ks_pore: 718698538.4 N/m
+  packing_fraction: 0.8216539605
+  kn_contact: 498877522 N/m
+  ks_contact: 166292507.3 N/m
+  kn_pore: 1995510088 N/m
+  ks_pore: 665170029.3 N/m
   alpha: 1.5
-  beta: 1.000144331
-  cohesion: 6974.173337 N
+  beta: 1.000064302
+  cohesion: 5082.403706 N
+  softening_opening: 2.192731222e-05 m
   pore_friction: 0.5
   contact_friction: 0.5
   dashpot_ratio: 0.5
 calibrated_at:
   thickness: 0.1 m
-  mean_diameter: 0.007463859676 m
+  mean_diameter: 0.007453723415 m
   min_diameter: 0.005001224352 m
-  max_diameter: 0.009998390619 m
+  max_diameter: 0.009995618812 m
   packing: random
   plane: plane_stress
   specimen: {width: 0.1 m, height: 0.2 m}
-  seeds: [1, 2, 3, 4, 5]
+  seeds: [1, 2, 3]
 derivation:
   vp: 3784.562943 m/s
   vs: 2393.567769 m/s
-  bond_density: 3.556503845
+  bond_density: 3.531553132
   pore_share: 0.8
-  shear_ratio: 0.3726279466
-  stiffness_scale: 1.039323352
-  strain_limit: 0.0001443308597
-  cohesion_ratio: 3.356593386
+  shear_ratio: 0.3333333333
+  stiffness_scale: 1.067765136
+  strain_limit: 6.430242424e-05
+  cohesion_ratio: 5.313915102
+  crack_factor: 0.2019082983
 target:
   youngs_modulus: 3.3e+10 Pa
   poisson_ratio: 0.2
   compressive_strength: 30000000 Pa
   tensile_strength: 2900000 Pa
   strain_at_peak: 0.0022
+  fracture_energy: 134.6494817 J/m2
 measured:
-  youngs_modulus: 3.297860227e+10 Pa
-  poisson_ratio: 0.2011722962
-  compressive_strength: 30568072.13 Pa
-  tensile_strength: 2936668.515 Pa
-  strain_at_peak: 0.001069409034
-  youngs_modulus_std: 529870544.4 Pa
-  poisson_ratio_std: 0.01129672812
-  compressive_strength_std: 4224802.808 Pa
-  tensile_strength_std: 146190.2882 Pa
-  strain_at_peak_std: 0.0001565371922
-  tensile_modulus: 2.929543598e+10 Pa
+  youngs_modulus: 3.300130406e+10 Pa
+  poisson_ratio: 0.267317851
+  compressive_strength: 30371497.38 Pa
+  tensile_strength: 2883576.2 Pa
+  strain_at_peak: 0.001031384881
+  fracture_energy: 140.2581274 J/m2
+  fracture_energy_std: 18.5252828 J/m2
+  youngs_modulus_std: 591753023.9 Pa
+  poisson_ratio_std: 0.01593611665
+  compressive_strength_std: 2399312.864 Pa
+  tensile_strength_std: 181095.6299 Pa
+  strain_at_peak_std: 6.854455061e-05
+  tensile_modulus: 2.981237308e+10 Pa
 fit:
   algorithm: "LN_BOBYQA"
-  evaluations: 10
-  fit_evaluations: 8
-  simulations: 125
+  evaluations: 25
+  fit_evaluations: 9
+  simulations: 183
   threads: 2
-  wall_time: 180.2801181 s
-  objective: 0.0005097687025
+  wall_time: 324.8267474 s
+  objective: 0.0001837236516
   reached: yes
   strength_tolerance: 0.03
   modulus_tolerance: 0.05
-  reachable_ratio: {low: 4.865058761, high: 19.10239065}
-  rate_change_compression: 0.01195075235
-  rate_change_tension: 0.002681312715
+  reachable_ratio: {low: 6.598780465, high: 17.42508734}
+  rate_change_compression: 0.0005365236841
+  rate_change_tension: 0.001592596249
   note: ""
 curves:
   - "c30.curves.csv"

@@ -7,10 +7,10 @@ structure:
   width: 1.0 m
   height: 3.0 m
   thickness: 0.5 m
-  packing: {kind: triangular, diameter: 100 mm}   # coarse, so the whole 40 s record runs in minutes
+  packing: {diameter: 100 mm}   # random, C30's 5–10 mm grading scaled to a 100 mm mean (67–134 mm); coarse, so the whole record runs in minutes
   rebars: {length: long, count: 2, cover: 150 mm}
 materials:
-  concrete: ../materials/c30-triangular.material.yaml
+  concrete: ../materials/c30.material.yaml        # calibrated on a random packing (softening, G_f fitted)
   rebar: ../materials/steel.material.yaml      # B500, E = 200 GPa
 load:
   gravity: on
