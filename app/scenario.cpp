@@ -179,7 +179,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     return *packing_spec;
   };
   if (kind == "specimen") {
-    s.allow_only({"template", "width", "height", "thickness", "packing", "platen_rows"});
+    s.allow_only({"template", "width", "height", "thickness", "packing", "platen_rows", "grip_faces"});
     structures::SpecimenSpec spec;
     set_length(s, "width", spec.width);
     set_length(s, "height", spec.height);
@@ -190,6 +190,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
       if (rows < 1 || rows > 10) v->fail("expected a whole number of rows from 1 to 10");
       spec.platen_rows = static_cast<int>(rows);
     }
+    if (auto v = s.optional("grip_faces")) spec.grip_faces = v->boolean();
     return structures::make_specimen(spec, seed);
   }
   if (kind == "frame") {

@@ -48,32 +48,25 @@ LabSpecimen make_lab_specimen(const SpecimenGeometry& g, uint64_t seed) {
     spec.packing.diameter = g.sizes.mean();
   }
   spec.platen_rows = 1;
+  spec.grip_faces = false;  // gripped below, after the disc sizes are counted
   LabSpecimen s;
   s.assembly = structures::make_specimen(spec, seed);
   s.seed = seed;
   solver::Assembly& a = s.assembly;
-  const int32_t top = a.support_index("platen_top"), bottom = a.support_index("platen_bottom");
-  double zlo = 1e300, zhi = -1e300, dmax = 0.0, dmin = 1e300, dsum = 0.0;
+  double dmax = 0.0, dmin = 1e300, dsum = 0.0;
   int64_t n = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
     if (a.support[k] != 0) continue;
-    zlo = std::min(zlo, a.z[k] - a.radius[k]);
-    zhi = std::max(zhi, a.z[k] + a.radius[k]);
     dmax = std::max(dmax, 2.0 * a.radius[k]);
     dmin = std::min(dmin, 2.0 * a.radius[k]);
     dsum += 2.0 * a.radius[k];
     ++n;
   }
   if (n == 0) throw std::invalid_argument("make_lab_specimen: the packing is empty");
-  const double band = dmax;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a.support[k] != 0) continue;
-    if (a.z[k] > zhi - band) a.support[k] = top;
-    else if (a.z[k] < zlo + band) a.support[k] = bottom;
-    else ++s.free_discs;
-  }
+  const structures::SpecimenGrip grip = structures::grip_specimen_faces(a);
+  for (std::size_t k = 0; k < a.size(); ++k) s.free_discs += a.support[k] == 0;
   s.width = g.width;
-  s.height = (zhi - band) - (zlo + band);
+  s.height = grip.free_length;
   s.mean_diameter = dsum / static_cast<double>(n);
   s.min_diameter = dmin;
   s.max_diameter = dmax;

@@ -378,7 +378,27 @@ Assembly make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   plan.platen_diameter = spec.platen_diameter;
   plan.joints = {{"specimen", "platen", spec.platen_joint}};
   plan.thickness = spec.thickness;
-  return Builder(plan, seed).build();
+  Assembly a = Builder(plan, seed).build();
+  if (spec.grip_faces) grip_specimen_faces(a);
+  return a;
+}
+
+SpecimenGrip grip_specimen_faces(Assembly& a) {
+  const int32_t top = a.support_index("platen_top"), bottom = a.support_index("platen_bottom");
+  double zlo = 1e300, zhi = -1e300, dmax = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a.support[k] != 0) continue;
+    zlo = std::min(zlo, a.z[k] - a.radius[k]);
+    zhi = std::max(zhi, a.z[k] + a.radius[k]);
+    dmax = std::max(dmax, 2.0 * a.radius[k]);
+  }
+  if (!(dmax > 0.0)) return {};
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a.support[k] != 0) continue;
+    if (a.z[k] > zhi - dmax) a.support[k] = static_cast<uint8_t>(top);
+    else if (a.z[k] < zlo + dmax) a.support[k] = static_cast<uint8_t>(bottom);
+  }
+  return {(zhi - dmax) - (zlo + dmax), dmax};
 }
 
 // Checks shared by the two frame templates; returns the largest disc diameter.

@@ -58,7 +58,20 @@ struct SpecimenSpec {
   int platen_rows = 2;
   double platen_diameter = 0.0;  // [m] 0: the lattice diameter (triangular) or the smallest size (random)
   JointKind platen_joint = JointKind::bonded;  // bonded: platens glued (tension tests, end friction)
+  // Grip the packing itself: the discs whose centres lie within one largest diameter of the top
+  // and of the bottom face join the support groups platen_top / platen_bottom. A random packing's
+  // faces are ragged, so platen rows alone touch them at a few points (and bond to the top face
+  // hardly at all); the virtual lab of the calibration grips this way, and so the specimen
+  // scenario reproduces what the material was calibrated on (docs/structures.md).
+  bool grip_faces = true;
 };
+
+// The free length between the grips of a specimen made with grip_faces: the distance between
+// the inner ends of the two gripped bands [m]; and the largest free disc's diameter.
+struct SpecimenGrip {
+  double free_length = 0.0, band = 0.0;
+};
+SpecimenGrip grip_specimen_faces(Assembly& a);
 
 // Rigid frame (paper §4(2), Fig. 5): divisions "column_left", "column_right", "beam" and
 // "footing", all bonded to each other, footing bonded to the ground. The beam spans the full

@@ -15,8 +15,9 @@
 // stretch reached; a Coulomb excess drives it by the slip beyond the cohesion, Δξ = Δs/s_f with
 // s_f = 2·W_f/C (the cohesion alone then dissipates W_f; the tangential spring's elastic energy
 // comes back as it unloads). At ξ = 1 the spring passes to
-// state 2 (cracked), logged with the cause that finished it: compression only after that, its
-// shear bounded by friction. A spring whose u_f ≤ u₀ (no softening_opening, or too long for its
+// state 2 (cracked), logged with the crack's mode: tension if the spring is open (stretched beyond the onset, D − L > u₀) as it
+// separates, shear if it is closed (a crack opened by tension and finished by the shear branch
+// while open is a tension crack). Compression only after that, its shear bounded by friction. A spring whose u_f ≤ u₀ (no softening_opening, or too long for its
 // fracture energy: snap-back) breaks in one step exactly as the paper's law.
 //
 // pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
@@ -85,7 +86,10 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
     const double softening_slip = p.ks_pore > 0.0 ? slip_to_separation - p.cohesion / p.ks_pore : 0.0;
     const double excess = p.ks_pore > 0.0 ? (std::abs(fs) - tau_c) / p.ks_pore : 0.0;
     xi = softening_slip > 0.0 ? xi + excess / softening_slip : 1.0;
-    if (xi >= 1.0) return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0};
+    if (xi >= 1.0) {  // separated: a tension crack if it is open, a shear crack if it is closed
+      if (stretch > u0) return {0.0, 0.0, BondState::cracked_tension, 1.0};
+      return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0};
+    }
     tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
     fs = std::copysign(tau_c, fs);
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/material_file.hpp"
 #include "app/scenario.hpp"
 #include "solver/simulation.hpp"
 
@@ -106,6 +107,26 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   // "Most by tension": measured 0.962. Under compression, shear breaks would dominate if the
   // shear criterion (eq. 7) gave way too early; 0.8 leaves 0.16 for changes of the mix.
   EXPECT_GT(tension / n, 0.8) << tension << " of " << n;
+}
+
+// Fig. 4 is the material's own test: its specimen (100 × 200 mm, 5–10 mm, seed 1) is one of the
+// calibration's, gripped the same way (structures::grip_specimen_faces), so it peaks at the f'c
+// the material was calibrated to. Measured 29.8 MPa against 30.37 MPa (the mean of 3 seeds, whose
+// compression peaks scatter by 2.4 MPa; seed 1's own test in the calibration: 28.9 MPa); the
+// ragged-face platens before the grip gave 21.7 MPa. 5% is the bound; the scenario's platen
+// runs 4× faster than the calibration's and without its damping of the run, which the material's
+// dashpots make irrelevant (half the calibration rate moved the peak by 0.05%).
+TEST(PaperScenarios, Fig4PeaksAtItsMaterialsCalibratedStrength) {
+  const app::MaterialFile m = app::load_material_file(std::string(MDEM_SOURCE_DIR) + "/materials/c30.material.yaml");
+  ASSERT_TRUE(m.measured);
+  double peak = 0.0;
+  Ran r = run_scenario("paper/fig4-specimen-compression.yaml", 6e-3, [&](const solver::Simulation& sim) {
+    if (sim.steps() % 20 == 0) peak = std::max(peak, std::abs(sim.observe().platen_force) / (0.1 * 0.1));
+    return false;
+  });
+  ASSERT_TRUE(r.stable) << r.sim->instability();
+  std::printf("Fig. 4 peak %.2f MPa, material f'c %.2f MPa\n", peak / 1e6, m.measured->compressive_strength / 1e6);
+  EXPECT_NEAR(peak / m.measured->compressive_strength, 1.0, 0.05);
 }
 
 // Fig. 5: the frame under a horizontal impulse cracks at the column feet and at the beam-column

@@ -73,8 +73,42 @@ constexpr double kMaxOverlap = 0.01;
 
 }  // namespace
 
+// With grip_faces (the default) the specimen's own discs within one largest diameter of each
+// face join the platen groups, as in the calibration's virtual lab: the free discs are the rest,
+// and the free length is the height less the two bands.
+TEST(Specimen, GripFacesPutsTheFaceBandsIntoThePlatens) {
+  ms::SpecimenSpec spec;
+  spec.grip_faces = false;
+  const Assembly loose = ms::make_specimen(spec, 1);
+  spec.grip_faces = true;
+  const Assembly a = ms::make_specimen(spec, 1);
+  ASSERT_EQ(a.size(), loose.size());
+  const int32_t below = group_of(a, "platen_bottom"), above = group_of(a, "platen_top");
+  double zlo = 1e300, zhi = -1e300, dmax = 0.0;
+  for (std::size_t i = 0; i < loose.size(); ++i)
+    if (loose.support[i] == 0) {
+      zlo = std::min(zlo, loose.z[i] - loose.radius[i]);
+      zhi = std::max(zhi, loose.z[i] + loose.radius[i]);
+      dmax = std::max(dmax, 2.0 * loose.radius[i]);
+    }
+  int gripped = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (loose.support[i] != 0) {
+      EXPECT_EQ(a.support[i], loose.support[i]);
+      continue;
+    }
+    const bool top = loose.z[i] > zhi - dmax, bottom = loose.z[i] < zlo + dmax;
+    EXPECT_EQ(a.support[i], top ? above : bottom ? below : 0) << "disc " << i;
+    gripped += top || bottom;
+  }
+  EXPECT_GT(gripped, 20);  // ≈ 13 discs of 7.5 mm across 100 mm, one band deep, at each face
+  Assembly copy = loose;
+  EXPECT_NEAR(ms::grip_specimen_faces(copy).free_length, (zhi - dmax) - (zlo + dmax), 1e-15);
+}
+
 TEST(Specimen, RandomSpecimenBetweenPlatens) {
-  const ms::SpecimenSpec spec;  // 100 × 200 mm, random 5–10 mm
+  ms::SpecimenSpec spec;  // 100 × 200 mm, random 5–10 mm
+  spec.grip_faces = false;  // the platen rows alone (the grip: next test)
   const Assembly a = ms::make_specimen(spec, 1);
   EXPECT_EQ(names(a), (std::set<std::string>{"specimen", "platen"}));
   EXPECT_EQ(joints(a), (std::set<std::string>{"platen|specimen:bonded"}));
