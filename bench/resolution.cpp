@@ -90,11 +90,14 @@ void pier_rows(const std::string& scenario, const std::vector<double>& sizes_mm,
   if (!std::regex_search(text.str(), diameter)) throw InputError(scenario + ": no `packing: {... diameter: N mm}` line");
   for (double size : sizes_mm) {
     const auto t0 = std::chrono::steady_clock::now();
-    char repl[64];
-    std::snprintf(repl, sizeof repl, "$1%g mm", size);
+    char value[32];
+    std::snprintf(value, sizeof value, "%g mm", size);
+    std::smatch m;
+    const std::string original = text.str();
+    std::regex_search(original, m, diameter);
     // Next to the original, so that its relative paths (materials, record) resolve the same.
     const fs::path tmp = fs::path(scenario).parent_path() / (".resolution-" + std::to_string(static_cast<int>(size)) + "mm.yaml");
-    std::ofstream(tmp) << std::regex_replace(text.str(), diameter, repl);
+    std::ofstream(tmp) << m.prefix().str() << m[1].str() << value << m.suffix().str();
     const fs::path h5 = out_dir / ("pier-" + std::to_string(static_cast<int>(size)) + "mm.h5");
     app::RunArgs args;
     args.scenario = tmp.string();

@@ -7,8 +7,8 @@
 // (kMaxDiscs … kAbsurd, kMaxSamples … kAbsurd). Requests beyond kAbsurd (10^12 and more, inf,
 // overflow bait such as nx = 2^62) still go to the loader: it must reject them with an
 // InputError instead of attempting the allocation. The harness also skips inputs that name
-// a device, a FIFO, /proc or /sys, or a file over 1 MB as a path: reading /dev/zero forever
-// is what the user asked for. MDEM_FUZZ_NO_GUARD=1 turns both guards off (for reproductions).
+// a device, a FIFO, /proc or /sys, a file over 1 MB or a *.mix.yaml (calibrated on the fly) as a
+// path: reading /dev/zero forever is what the user asked for. MDEM_FUZZ_NO_GUARD=1 turns both guards off (for reproductions).
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -150,6 +150,9 @@ bool names_a_bad_file(const std::string& s) {
     if (canonical.rfind(root, 0) == 0) return true;
   if (fs::is_directory(st)) return false;
   if (!fs::is_regular_file(st)) return true;
+  // A mix.yaml as a material is calibrated on the fly: minutes of work asked for, and a write
+  // to the user's cache (app/material_cache.hpp).
+  if (p.filename().string().size() > 9 && p.filename().string().ends_with(".mix.yaml")) return true;
   return fs::file_size(p, ec) > kMaxFileBytes;
 }
 

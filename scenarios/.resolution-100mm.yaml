@@ -1,0 +1,26 @@
+# The demo: an RC pier (long rebars) under the 1940 El Centro record (Imperial Valley,
+# Array #9, 180°, PGA 0.313 g) applied at its supporting ground elements, whole record.
+name: RC pier under El Centro 1940 (IELC180), scaled to 0.5 g
+seed: 1
+structure:
+  template: rc_pier
+  width: 1.0 m
+  height: 3.0 m
+  thickness: 0.5 m
+  packing: {diameter: 100 mm}   # random, C30's 5–10 mm grading scaled to a 100 mm mean (67–134 mm); coarse, so the whole record runs in minutes
+  rebars: {length: long, count: 2, cover: 150 mm}
+materials:
+  concrete: ../materials/c30.material.yaml        # calibrated on a random packing (softening, G_f fitted)
+  rebar: ../materials/steel.material.yaml      # B500, E = 200 GPa
+load:
+  gravity: on
+  gravity_ramp: 50 ms
+  top_mass: 35000 kg            # the deck the pier carries (35 t over this 0.5 m slice)
+  ground_motion:
+    apply: support
+    kind: record
+    file: ../records/data/ElCentro1940_IELC180.AT2
+    scale_to_pga: 0.5 g
+duration: 40 s
+damping: {ratio: 0.02, frequency: 5 Hz}
+output: {frames_every: 0.2 s, series_every: 5 ms}
