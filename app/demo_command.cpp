@@ -34,7 +34,12 @@ int demo_command(const DemoArgs& args) {
             << (root / "materials/c30.material.yaml").string()
             << ", calibrated on the pier's random packing by `mdem calibrate materials/c30.mix.yaml`)\n";
   const int status = run_command(run);
-  if (status != 0) return status;
+  // A pier that collapses ends as rubble, and a disc that falls out of the model's bounds stops
+  // the run as unstable (status 4): the run file is complete up to there, and the report of a
+  // collapse is the demo's answer, so it is still written. Other failures stop the demo.
+  if (status != 0 && status != 4) return status;
+  if (status == 4)
+    std::cout << "mdem demo: the run stopped early (see above); the report covers it up to there\n";
   reports::ReportOptions opt;
   const fs::path report = fs::path(args.output) / "report";
   reports::generate_report({run.output}, report.string(), opt);

@@ -219,6 +219,7 @@ class Calibrator {
   void tune_crack_factor(Point& p);
   void fit_with_fracture_energy(Point& start, const Probe& lo, const Probe& hi, Point& final_point, Evaluation& ev);
   double crack_factor_ = 1.0;  // a, once tuned (stage 1b): every later point starts with it
+  bool softening_ = false;     // the mix has a G_f target (softening pore-springs)
   void finish(const Point& final_point, const Evaluation& ev, const ElasticStage& st);
 
   const Mix& mix_;
@@ -482,6 +483,49 @@ void Calibrator::fit_ratio(const Point& start, const Probe& lo, const Probe& hi,
   final_point = accepted_point;
   ev = accepted;
   if (best_raw <= 1.0) return;
+  // Stage 4a: with softening springs f'c/f_t depends on β − 1 as well as κ (u_f/u₀ changes with
+  // β), so the 1D search on κ with β carried along can settle short of the ratio (C30: 9.2 for
+  // 10.3). Then both move at once: NLopt on (ln κ, ln(β − 1)) minimising the squared log errors
+  // of both strengths, from the best trial, the stiffness scale carried along.
+  if (softening_) {
+    Point base = accepted_point;
+    double scale2 = base.scale;
+    double raw2 = best_raw;
+    Objective both = [&](const std::vector<double>& x, bool* stop) {
+      Point p = base;
+      p.kappa = std::exp(x[0]);
+      p.strain_limit = std::exp(x[1]);
+      p.scale = scale2;
+      Evaluation e;
+      const Predicted pr = strength(p, &e);
+      const auto [rc, rt, rE] = relative_errors(e.measured);
+      const double raw = misfit(e.measured);
+      say("  fit " + std::to_string(evaluations_) + " (kappa, beta): C/(kn(beta-1)d) = " + fmt("%.3f", p.kappa) +
+          ", beta-1 = " + fmt("%.3e", p.strain_limit) + " -> f'c " + mpa(e.measured.compressive_strength.mean) + " (" +
+          pct(rc) + "), f_t " + mpa(e.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " +
+          gpa(e.measured.youngs_modulus.mean) + " (" + pct(rE) + ")");
+      if (raw < raw2) {
+        raw2 = raw;
+        final_point = p;
+        ev = e;
+      }
+      if (pr.factor > 0.0) scale2 *= pr.factor;
+      if (raw <= 2.0 / 3.0) *stop = true;
+      const double lc = pr.fc > 0.0 ? std::log(pr.fc / mix_.compressive_strength) : 10.0;
+      const double lt = pr.ft > 0.0 ? std::log(pr.ft / mix_.tensile_strength) : 10.0;
+      return lc * lc + lt * lt;
+    };
+    FitOptions f2 = fo;
+    f2.max_evaluations = 16;
+    f2.initial_step = 0.1;
+    const double e0 = std::log(base.strain_limit);
+    const FitResult r2 = fit(both, {std::log(base.kappa), e0},
+                             {{std::log(kKappaLow), e0 - std::log(3.0)}, {std::log(kKappaHigh), e0 + std::log(3.0)}}, f2);
+    out_.fit_evaluations += r2.evaluations;
+    say("fit on (kappa, beta) (" + r2.algorithm + "): " + r2.stop_reason + " after " + std::to_string(r2.evaluations) +
+        " evaluations");
+    if (raw2 <= 1.0) return;
+  }
   final_point = best_fit;
   final_point.strain_limit *= strain_factor(best_pred);
   final_point.scale *= best_pred.factor;
@@ -664,6 +708,7 @@ Calibration Calibrator::run() {
     stage = elastic_stage(mix_.alpha.value_or(1.5), start);
     fit_tension_only(start, final_point, ev);
   } else {
+    softening_ = mix_.fracture_energy > 0.0;
     if (mix_.fracture_energy > 0.0 && options_.fit_fracture_energy) {
       // Stage 1b at the starting bonding range, β − 1 at the tensile strain and a middle κ.
       Point guess;

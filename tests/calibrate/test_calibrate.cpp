@@ -121,3 +121,32 @@ TEST(Evaluate, SameResultsForAnyThreadCount) {
     EXPECT_EQ(a.tests[k].compression.curve.stress, b.tests[k].compression.curve.stress);
   }
 }
+
+// Stage 5 (docs/calibration.md, "Fracture energy"): with a G_f target the calibration fits the
+// crack factor so that the tension tests' work of fracture (RILEM: the area under the load–
+// displacement curve over the ligament, to 2% of the peak) is the target within its 10%; and
+// measure_fracture_energy of the written material gives the reported value back (the same
+// tests run again, bit for bit).
+TEST(Calibrate, FitsTheFractureEnergyOfTheTensionTail) {
+  mc::Mix mix = small_mix({1, 2, 3});
+  mix.fracture_energy = mc::fib_fracture_energy(38e6);  // 73·38^0.18 = 140.50 J/m² (C30/37's f_cm)
+  EXPECT_NEAR(mix.fracture_energy, 140.50, 0.01);
+  mc::CalibrationOptions o;
+  o.threads = 2;
+  o.rate_check = false;
+  const mc::Calibration c = mc::calibrate(mix, o);
+  ASSERT_GT(c.material.softening_opening, (c.material.beta - 1.0) * 0.008);  // it softens at every spring length here
+  EXPECT_NEAR(c.measured.fracture_energy.mean / mix.fracture_energy, 1.0, o.fracture_energy_tolerance);
+  // The strengths of this 70-disc mix with softening springs are not reached (f'c −12.7%, f_t
+  // +13.7%: its f'c/f_t stays near 7.9 against 10.3, docs/calibration.md §11); the result must say so.
+  const double ec = c.measured.compressive_strength.mean / mix.compressive_strength - 1.0;
+  const double et = c.measured.tensile_strength.mean / mix.tensile_strength - 1.0;
+  EXPECT_EQ(c.reached, std::abs(ec) <= o.strength_tolerance && std::abs(et) <= o.strength_tolerance) << c.note;
+  if (!c.reached) EXPECT_NE(c.note.find("targets not met"), std::string::npos) << c.note;
+  const mc::FractureEnergy again =
+      mc::measure_fracture_energy(mc::make_specimens(mix, 2), c.material, mix, o);
+  EXPECT_EQ(again.reached, 3);
+  EXPECT_DOUBLE_EQ(again.energy.mean, c.measured.fracture_energy.mean);
+  std::printf("G_f %.1f J/m2 (target %.1f), crack factor %.3f, u_f %.3g m\n", c.measured.fracture_energy.mean,
+              mix.fracture_energy, c.crack_factor, c.material.softening_opening);
+}
