@@ -4,13 +4,14 @@ material: "C30/37 (triangular lattice)"
 micro:
   density: 2400 kg/m3
   packing_fraction: 0.9076835868
-  kn_contact: 536363120.1 N/m
-  ks_contact: 291943590.6 N/m
-  kn_pore: 2145452480 N/m
-  ks_pore: 1167774362 N/m
+  kn_contact: 532699502.9 N/m
+  ks_contact: 289949475.9 N/m
+  kn_pore: 2130798012 N/m
+  ks_pore: 1159797904 N/m
   alpha: 1.5
-  beta: 1.00008407
-  cohesion: 13878.16023 N
+  beta: 1.000084634
+  cohesion: 13799.18307 N
+  softening_opening: 2.2198677e-06 m
   pore_friction: 0.5
   contact_friction: 0.5
   dashpot_ratio: 0.5
@@ -29,42 +30,46 @@ derivation:
   bond_density: 3.144350468
   pore_share: 0.8
   shear_ratio: 0.5443021334
-  stiffness_scale: 1.022129471
-  strain_limit: 8.407006936e-05
-  cohesion_ratio: 1.538868775
+  stiffness_scale: 1.015147837
+  strain_limit: 8.46344111e-05
+  cohesion_ratio: 1.530361786
+  crack_factor: 0.03433106778
 target:
   youngs_modulus: 3.3e+10 Pa
   poisson_ratio: 0.2
   compressive_strength: 30000000 Pa
   tensile_strength: 2900000 Pa
   strain_at_peak: 0.0022
+  fracture_energy: 134.6494817 J/m2
 measured:
-  youngs_modulus: 3.314109264e+10 Pa
-  poisson_ratio: 0.6484059783
-  compressive_strength: 30548852.72 Pa
-  tensile_strength: 2884631.593 Pa
-  strain_at_peak: 0.0009185041018
+  youngs_modulus: 3.290083612e+10 Pa
+  poisson_ratio: 0.6691489592
+  compressive_strength: 30190249.02 Pa
+  tensile_strength: 2883506.709 Pa
+  strain_at_peak: 0.000914243846
+  fracture_energy: 181.8900078 J/m2
+  fracture_energy_std: 0 J/m2
   youngs_modulus_std: 0 Pa
   poisson_ratio_std: 0
   compressive_strength_std: 0 Pa
   tensile_strength_std: 0 Pa
   strain_at_peak_std: 0
-  tensile_modulus: 2.918353003e+10 Pa
+  tensile_modulus: 2.898436125e+10 Pa
 fit:
   algorithm: "LN_BOBYQA"
   evaluations: 8
-  fit_evaluations: 6
-  simulations: 24
-  threads: 1
-  wall_time: 46.70851443 s
-  objective: 0.0003569215393
-  reached: yes
+  fit_evaluations: 1
+  simulations: 37
+  threads: 2
+  wall_time: 17.31348072 s
+  objective: 7.249354066e-05
+  reached: no
   strength_tolerance: 0.03
   modulus_tolerance: 0.05
-  reachable_ratio: {low: 4.395535777, high: 70.48490618}
-  rate_change_compression: 0.0009146100485
-  rate_change_tension: 0.00323876983
-  note: ""
+  reachable_ratio: {low: 6.727570588, high: 70.23307112}
+  rate_change_compression: 0.0004798987803
+  rate_change_tension: 0.003728865729
+  note: "G_f 181.9 J/m2 (+35.1%) is outside its tolerance"
 curves:
   - "c30-triangular.curves.csv"
   - "c30-triangular.curves.h5"

@@ -93,7 +93,7 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   const auto ends = s.bond_ends();
   for (const auto& e : ends) bonds_h += horizontal(e[0], e[1]);
   const double chance = bonds_h / static_cast<double>(ends.size());
-  ASSERT_GT(s.cracks().size(), 200u);  // measured 498, most by the peak at 2–3 ms
+  ASSERT_GT(s.cracks().size(), 200u);  // measured 389 (498 with the paper's one-step break)
   int h = 0, tension = 0;
   for (const auto& c : s.cracks()) {
     h += horizontal(c.i, c.j);
@@ -104,9 +104,11 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   // ~500 cracks would scatter by sqrt(p(1 − p)/n) ≈ 0.022 about the chance level, so + 0.10 is
   // 4.5 of those away from chance and still 0.09 below what the model gives.
   EXPECT_GT(h / n, chance + 0.10) << h << " of " << n << " cracks nearer horizontal; bonds " << chance;
-  // "Most by tension": measured 0.962. Under compression, shear breaks would dominate if the
-  // shear criterion (eq. 7) gave way too early; 0.8 leaves 0.16 for changes of the mix.
-  EXPECT_GT(tension / n, 0.8) << tension << " of " << n;
+  // "Most by tension": measured 0.80 with softening springs (311 of 389; 0.962 with the paper's
+  // one-step break). Under compression, shear breaks would dominate if the shear criterion (eq. 7)
+  // gave way too early, or if a crack's cause were the branch of its last increment (0.003);
+  // 0.7 leaves 0.1 for changes of the mix.
+  EXPECT_GT(tension / n, 0.7) << tension << " of " << n;
 }
 
 // Fig. 4 is the material's own test: its specimen (100 × 200 mm, 5–10 mm, seed 1) is one of the
@@ -200,7 +202,10 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
   // With C30 calibrated on this 50 mm lattice (materials/c30-triangular.material.yaml, instead of
   // the random-packed calibration adapted to it) the 0.45 s give at 103, below 98: the same
   // picture, within the scatter of such counts (about their square root), so still not reproduced.
-  if (at - below < 2.0 * std::sqrt(static_cast<double>(at + below)))
+  // With softening springs (C30 on the lattice, G_f fitted) the 0.45 s give at 98, above 85: the
+  // cracks climb above the cut-off instead; the band is compared with both neighbours.
+  const int neighbour = std::max(below, above);
+  if (at - neighbour < 2.0 * std::sqrt(static_cast<double>(at + neighbour)))
     GTEST_SKIP() << "Fig. 10's cut-off crack is not reproduced with the present rebar model: " << at
                  << " cracks at the cut-off, " << below << " below, " << above << " above";
   // Counts of this size scatter by about their square root: 88 − 1.3·49 = 24 is over twice
