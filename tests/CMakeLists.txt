@@ -43,6 +43,11 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   Calibrate.SaysPlainlyWhenTheRatioIsOutOfReach
   # `mdem calibrate` end to end on a tiny mix: 10 s / 112 s.
   CalibrateCommand.WritesMaterialAndCurves
+  # A whole calibration with the fracture-energy stage (tension tails) on three seeds: 86 s in
+  # Release at -j2 on a busy machine; not timed sanitized.
+  Calibrate.FitsTheFractureEnergyOfTheTensionTail
+  # The Fig. 4 specimen run to 6 ms, its peak against the material's f'c: 1 s in Release.
+  PaperScenarios.Fig4PeaksAtItsMaterialsCalibratedStrength
   # On-the-fly calibrations of a tiny mix through `mdem run` (two; one killed and resumed):
   # 4 s and 2.5 s in Release; not timed sanitized, where CalibrateCommand.WritesMaterialAndCurves
   # takes 11 times as long.

@@ -195,7 +195,12 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   EXPECT_NEAR(m.measured->youngs_modulus / 33e9, 1.0, 0.05);
   EXPECT_NEAR(m.measured->compressive_strength / 30e6, 1.0, 0.10);
   EXPECT_NEAR(m.measured->tensile_strength / 2.9e6, 1.0, 0.10);
-  EXPECT_EQ(m.fit->reached, m.fit->note.empty()) << m.fit->note;
+  // A target missed is said in the note; the note may also carry the loading-rate check (2.1%
+  // with softening springs on these ~100-disc specimens), which is not a target.
+  EXPECT_EQ(!m.fit->reached, m.fit->note.find("not met") != std::string::npos ||
+                                 m.fit->note.find("out of reach") != std::string::npos ||
+                                 m.fit->note.find("G_f") != std::string::npos)
+      << m.fit->note;
   // The pore share w = k_pore/(k_pore + k_contact) of the mix (0.8 by default) is what the file holds.
   EXPECT_NEAR(m.micro.kn_pore / (m.micro.kn_pore + m.micro.kn_contact), 0.8, 1e-6);
 }
