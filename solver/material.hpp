@@ -20,6 +20,13 @@ struct Material {
   double pore_friction = 0.5;       // μ of eq. 7, also friction of cracked pore-springs
   double contact_friction = 0.5;    // μ_c: Coulomb limit of element springs |F_t| ≤ μ_c·F_n
   double dashpot_ratio = 0.0;       // relative-velocity dashpots as a fraction of critical, per spring
+  // Reinforcement through the discs of this division (laws/steel_bar.hpp): the steel area per
+  // bar line in the slice [m²] (0: plain concrete) and its grade.
+  double bar_area = 0.0;
+  double bar_modulus = 200e9;        // E_s [Pa]
+  double bar_yield = 500e6;          // f_y [Pa]
+  double bar_hardening = 0.0;        // E_h [Pa], slope from (ε_y, f_y) to (ε_u, f_u)
+  double bar_rupture_strain = 0.05;  // ε_u
 };
 
 }  // namespace mdem::solver

@@ -34,6 +34,11 @@ PairTable make_pair_table(const std::vector<Material>& materials, const std::vec
       p.dashpot_ratio = std::max(ma.dashpot_ratio, mb.dashpot_ratio);
       p.alpha = std::min(ma.alpha, mb.alpha);
       p.softening_opening = std::min(ma.softening_opening, mb.softening_opening);
+      // A bar runs between two discs of its own division (or into the ground that anchors it):
+      // a joint between a bar's division and plain concrete has none (min of the areas).
+      p.bar_area = std::min(ma.bar_area, mb.bar_area);
+      p.bar_modulus = ma.bar_modulus; p.bar_yield = ma.bar_yield; p.bar_hardening = ma.bar_hardening;
+      p.bar_rupture_strain = ma.bar_rupture_strain;
       p.bonded = a == b;
       table.rows[static_cast<std::size_t>(a * d + b)] = p;
     }

@@ -22,6 +22,7 @@
 #include "solver/laws/contact_spring.hpp"
 #include "solver/laws/motion.hpp"
 #include "solver/laws/pore_spring.hpp"
+#include "solver/laws/steel_bar.hpp"
 #include "solver/laws/relative_motion.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/simulation_impl.hpp"
@@ -196,6 +197,8 @@ void Simulation::Impl::create_bonds() {
   b.shear_force.assign(count, 0.0);
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
   b.softening.assign(count, 0.0);
+  b.bar_plastic.assign(count, 0.0);
+  b.bar_ruptured.assign(count, 0);
 }
 
 // New Verlet list: the pairs within reach now, merged with the bonds, so that every
@@ -391,6 +394,13 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
             }
           }
           fn = r.normal; fs = r.shear;
+          if (p.bar_area > 0.0) {  // the steel bar beside the concrete spring
+            const laws::BarForce bar = laws::bar_spring_force(p, m.dist, m.vn, mred, b.rest_length[bond],
+                                                              b.bar_plastic[bond], b.bar_ruptured[bond] != 0);
+            b.bar_plastic[bond] = bar.spring.plastic;
+            b.bar_ruptured[bond] = bar.spring.ruptured;
+            fn += bar.normal;
+          }
         }
         if (overlap) {
           ++touching;
@@ -602,8 +612,13 @@ laws::PoreSpringResult Simulation::Impl::bond_spring(int32_t bond, int32_t i, in
   return laws::pore_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.shear_force[q], 0.0,
                            static_cast<BondState>(b.state[q]), b.softening[q]);
 }
+double Simulation::Impl::bond_bar_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
+  const auto q = static_cast<std::size_t>(bond);
+  return laws::bar_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.bar_plastic[q], b.bar_ruptured[q] != 0).normal;
+}
+// The concrete spring and the bar beside it (laws::bar_spring), as the force pass applies them.
 double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
-  return bond_spring(bond, i, j, row).normal;
+  return bond_spring(bond, i, j, row).normal + bond_bar_force(bond, i, j, row);
 }
 
 void Simulation::bond_normal_forces(std::vector<double>& out) const {
@@ -672,7 +687,8 @@ Observables Simulation::observe() const {
     const PairParams& p = s.table.rows[row];
     const auto k = static_cast<std::size_t>(bond);
     const double stretch = s.bond_distance(i, j) - s.b.rest_length[k];
-    se += laws::pore_spring_stored_energy(p, stretch, s.bond_normal_force(bond, i, j, row), s.b.shear_force[k]);
+    se += laws::pore_spring_stored_energy(p, stretch, s.bond_spring(bond, i, j, row).normal, s.b.shear_force[k]);
+    if (p.bar_area > 0.0) se += laws::bar_stored_energy(p, s.b.rest_length[k], s.bond_bar_force(bond, i, j, row));
     fw += laws::pore_spring_fracture_work(p, s.b.rest_length[k], s.b.softening[k]);
   });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {

@@ -85,6 +85,7 @@ struct Simulation::Impl {
   laws::PoreSpringResult bond_spring(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
   double bond_distance(int32_t i, int32_t j) const;
   double bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const;
+  double bond_bar_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const;  // the bar beside it (laws/steel_bar.hpp)
   // worst: the largest step_fraction of this step, reduced in the last kick.
   bool watchdog(double worst);
   // How far disc k moves in one step, in radii; 1e300 for a non-finite state. A disc with

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "solver/laws/steel_bar.hpp"
 #include "solver/simulation.hpp"
 
 namespace mdem::solver {
@@ -17,13 +18,14 @@ TimeStepChoice choose_time_step(const Discs& d, const Bonds& b, const Contacts& 
   double vmax = 0.0;
   c.for_each_bond([&](int32_t pair, int32_t i, int32_t j, int32_t q) {
     const PairParams& p = t.rows[c.row(static_cast<std::size_t>(pair))];
-    const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact;
+    const double k = p.kn_pore + p.ks_pore + p.kn_contact + p.ks_contact + laws::bar_stiffness(p, b.rest_length[static_cast<std::size_t>(q)]);
     k_sum[static_cast<std::size_t>(i)] += k;
     k_sum[static_cast<std::size_t>(j)] += k;
     dmin = std::min(dmin, b.rest_length[static_cast<std::size_t>(q)]);
     // P-wave speed of a triangular lattice of these springs (docs/calibration.md):
     // E·t = 2√3·kn(kn+ks)/(3kn+ks), ρ_disc·t = m/(π r²), V = sqrt(E t / (ρ t)).
-    const double kn = p.kn_pore + p.kn_contact, ks = p.ks_pore + p.ks_contact;
+    const double kn = p.kn_pore + p.kn_contact + laws::bar_stiffness(p, b.rest_length[static_cast<std::size_t>(q)]);
+    const double ks = p.ks_pore + p.ks_contact;
     if (kn > 0.0) {
       const double et = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
       const double mi = d.mass[i], ri = d.kin[i].radius;

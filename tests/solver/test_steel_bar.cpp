@@ -1,0 +1,127 @@
+// The reinforcing bar law (solver/laws/steel_bar.hpp, docs/method.md "Reinforcement"), watched in
+// the motion the integrator produces: a single bar pulled to rupture, its force at the pulled end
+// against the grade's stress–strain curve written here from the grade's definition (E_s, f_y,
+// f_u, ε_u), not by calling the law; and the pair table that puts a bar only between two discs
+// of a bar's division.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "solver/laws/steel_bar.hpp"
+#include "solver/pair_params.hpp"
+#include "solver/simulation.hpp"
+#include "test_models.hpp"
+
+using namespace mdem;
+
+namespace {
+
+// B500B: E 200 GPa, f_y 500 MPa, f_u/f_y 1.08, ε_u 5 %.
+constexpr double kE = 200e9, kFy = 500e6, kFu = 540e6, kEpsU = 0.05;
+constexpr double kEpsY = kFy / kE;
+
+// The grade's monotonic curve: elastic to f_y, straight hardening to f_u at ε_u.
+double grade_stress(double eps) {
+  if (eps <= kEpsY) return kE * eps;
+  return kFy + (kFu - kFy) * (eps - kEpsY) / (kEpsU - kEpsY);
+}
+
+solver::Material bar_only(double area) {
+  solver::Material m = fixtures::stiff_material(0.0, 0.0);  // no concrete: the bar alone
+  m.density = 7850.0;
+  m.beta = 1e9;
+  m.bar_area = area;
+  m.bar_modulus = kE;
+  m.bar_yield = kFy;
+  m.bar_hardening = (kFu - kFy) / (kEpsU - kEpsY);
+  m.bar_rupture_strain = kEpsU;
+  m.dashpot_ratio = 0.2;
+  return m;
+}
+
+// A straight bar of `links` springs between discs of radius r, touching: the first disc held, the
+// last pulled along the bar at v.
+solver::Model pulled_bar(int links, double r, double area, double v) {
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int div = a.division_index("rebar");
+  a.add(0.0, 0.0, r, div, a.support_index("anchor"));
+  for (int k = 1; k < links; ++k) a.add(2.0 * r * k, 0.0, r, div);
+  a.add(2.0 * r * links, 0.0, r, div, a.support_index("pull"));
+  model.materials = {bar_only(area)};
+  model.loads.gravity = 0.0;
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, v, 0.0}};
+  return model;
+}
+
+}  // namespace
+
+// One Ø20 bar, four links, pulled at a strain rate of 0.5 /s (quasi-static: the bar's first mode
+// is ~10⁴ times faster). The pull's reaction over the bar's nominal area against the grade at the
+// overall strain: within 2 % on every stage (elastic, just past yield, hardening, near f_u), and
+// it ruptures at ε_u within 2 %. A law that stayed elastic past f_y reads 2ε_y·E = 2 f_y at
+// 2ε_y; one that never ruptured carries past 5.1 %.
+TEST(SteelBar, SingleBarYieldsHardensAndRupturesAtItsGrade) {
+  const int links = 4;
+  const double r = 0.01, area = std::acos(-1.0) * 0.01 * 0.01, length = 2.0 * r * links, rate = 0.5;
+  solver::Simulation sim(pulled_bar(links, r, area, rate * length));
+  ASSERT_EQ(sim.bonds().size(), static_cast<std::size_t>(links));
+  const auto& d = sim.discs();
+  const std::size_t pulled = static_cast<std::size_t>(links);
+  std::vector<double> checked;
+  double rupture_strain = 0.0, peak = 0.0;
+  for (const double at : {0.5 * kEpsY, 1.2 * kEpsY, 3.0 * kEpsY, 0.01, 0.03, 0.049}) {
+    while ((d.kin[pulled].x - length) / length < at) ASSERT_TRUE(sim.step());
+    const double eps = (d.kin[pulled].x - length) / length;
+    const double sigma = -d.fx[pulled] / area;  // the bar pulls the pulled end back
+    peak = std::max(peak, sigma);
+    EXPECT_NEAR(sigma / grade_stress(eps), 1.0, 0.02) << "at strain " << eps;
+    checked.push_back(eps);
+  }
+  while (rupture_strain == 0.0 && (d.kin[pulled].x - length) / length < 0.06) {
+    ASSERT_TRUE(sim.step());
+    if (std::abs(d.fx[pulled]) < 1e-3 * kFy * area) rupture_strain = (d.kin[pulled].x - length) / length;
+  }
+  EXPECT_NEAR(rupture_strain / kEpsU, 1.0, 0.02);
+  EXPECT_NEAR(peak / kFu, 1.0, 0.02);
+}
+
+// A bar reversed after yield unloads at E_s and yields again in compression on the kinematic
+// bound −f_y + E_h·(ε + ε_y) (Steel01's bilinear law). Values from that definition.
+TEST(SteelBar, ReversesAtItsElasticModulusAndHardensKinematically) {
+  solver::PairParams p{};
+  p.bar_area = 1e-4;
+  p.bar_modulus = kE;
+  p.bar_yield = kFy;
+  p.bar_hardening = (kFu - kFy) / (kEpsU - kEpsY);
+  p.bar_rupture_strain = kEpsU;
+  const double rest = 0.02, eh = p.bar_hardening;
+  double plastic = 0.0;
+  auto at = [&](double eps) {
+    const solver::laws::BarResult r = solver::laws::bar_spring(p, rest * (1.0 + eps), rest, plastic, false);
+    plastic = r.plastic;
+    return r.normal / p.bar_area;
+  };
+  EXPECT_NEAR(at(0.5 * kEpsY), 0.5 * kFy, 1e-6 * kFy);
+  const double top = at(0.02);
+  EXPECT_NEAR(top, kFy + eh * (0.02 - kEpsY), 1e-6 * kFy);
+  EXPECT_NEAR(at(0.02 - kEpsY), top - kFy, 1e-6 * kFy);  // elastic unloading at E_s
+  const double eps_c = 0.02 - 3.0 * kEpsY;                // reversed beyond the compressive bound
+  EXPECT_NEAR(at(eps_c), -kFy + eh * (eps_c + kEpsY), 1e-6 * kFy);
+}
+
+// A bar runs between two discs of its division and into the ground that anchors it, not across
+// the joint with plain concrete (that bond is the concrete's alone).
+TEST(SteelBar, PairTablePutsBarsOnlyAlongTheBar) {
+  solver::Material concrete = fixtures::stiff_material(1e8, 5e7);
+  solver::Material rebar = concrete;
+  rebar.bar_area = 3e-4;
+  const std::vector<solver::Joint> joints = {{0, 1, solver::JointKind::bonded}, {1, 2, solver::JointKind::bonded}};
+  const solver::PairTable t = solver::make_pair_table({concrete, rebar, concrete}, joints, {false, false, true});
+  EXPECT_EQ(t.at(1, 1).bar_area, 3e-4);
+  EXPECT_EQ(t.at(0, 1).bar_area, 0.0);
+  EXPECT_EQ(t.at(1, 2).bar_area, 3e-4);  // division 2 is a support (ground): the bar's anchorage
+  EXPECT_EQ(t.at(0, 0).bar_area, 0.0);
+}
