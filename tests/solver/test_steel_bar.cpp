@@ -88,6 +88,40 @@ TEST(SteelBar, SingleBarYieldsHardensAndRupturesAtItsGrade) {
   EXPECT_NEAR(peak / kFu, 1.0, 0.02);
 }
 
+// Two free discs fly apart on one bar hard enough to yield it to ~1 % strain, stop and spring back.
+// The integrator keeps the bar's plastic strain, so the rebound is elastic: the pair oscillates
+// between the largest stretch u_max and u_max − 2·F_max/k (k = E_s·A_s/L, F_max the bar force at
+// u_max), no lower. A bar that forgot its plastic strain each step would come back along its
+// loading curve and swing into compression, ~u_max below zero. Δt is 1/900 of the bar's period:
+// the extremes are sampled to ~1e-5 of u_max, well within the 1 % allowed.
+TEST(SteelBar, YieldedBarSpringsBackElasticallyAboutItsPermanentSet) {
+  const double r = 0.01, area = std::acos(-1.0) * 0.01 * 0.01, rest = 2.0 * r, v0 = 20.0;
+  solver::Material mat = bar_only(area);
+  mat.dashpot_ratio = 0.0;
+  solver::Model model = fixtures::two_discs(r, rest, mat, mat, true);
+  model.settings.dt = 1e-8;
+  solver::Simulation sim(std::move(model));
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  auto& d = const_cast<solver::Discs&>(sim.discs());
+  d.kin[0].vx = -0.5 * v0;
+  d.kin[1].vx = 0.5 * v0;
+  const double k = kE * area / rest;
+  auto stretch = [&] { return d.kin[1].x - d.kin[0].x - rest; };
+  double u_max = 0.0, f_max = 0.0;
+  while (d.kin[1].vx - d.kin[0].vx > 0.0) {
+    ASSERT_TRUE(sim.step());
+    if (stretch() > u_max) { u_max = stretch(); f_max = -d.fx[1]; }
+  }
+  ASSERT_GT(u_max / rest, 3.0 * kEpsY);  // well past yield
+  double u_min = u_max;
+  for (int s = 0; s < 3000; ++s) {  // more than one period of the elastic rebound
+    ASSERT_TRUE(sim.step());
+    u_min = std::min(u_min, stretch());
+  }
+  EXPECT_NEAR((u_max - u_min) / (2.0 * f_max / k), 1.0, 0.01);
+  EXPECT_GT(u_min, 0.0);
+}
+
 // A bar reversed after yield unloads at E_s and yields again in compression on the kinematic
 // bound −f_y + E_h·(ε + ε_y) (Steel01's bilinear law). Values from that definition.
 TEST(SteelBar, ReversesAtItsElasticModulusAndHardensKinematically) {
