@@ -110,6 +110,7 @@ int run_command(const RunArgs& args) {
   opt.scenario_path = scenario_path;
   if (resume) opt.resume_from = from.source;
   opt.warnings = sc.warnings;  // a resumed run keeps those its file has
+  opt.facts = sc.facts;
   for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
 
   std::cout << "mdem run: " << m.name << "\n";
@@ -117,7 +118,9 @@ int run_command(const RunArgs& args) {
     std::cout << "  resuming from " << from.source << " at step " << from.steps << " (t = " << from.time << " s)\n";
   std::cout << "  " << sim.discs().size() << " discs, " << sim.bonds().size() << " pore-springs, "
             << m.assembly.division_names.size() << " divisions; load: " << (sc.record.empty() ? "gravity" : sc.record)
-            << "\n"
+            << "\n";
+  for (const auto& f : sc.facts) std::cout << "  " << f << "\n";
+  std::cout
             << "  dt = " << sim.dt() << " s (" << sim.time_step().criterion << "), "
             << static_cast<long long>(std::ceil(m.settings.duration / sim.dt() - 1e-9)) << " steps to "
             << m.settings.duration << " s on " << m.settings.threads << " thread(s)\n"

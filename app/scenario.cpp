@@ -1,7 +1,9 @@
 // scenario.yaml reader (see scenario.hpp and docs/input-format.md).
 #include "app/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +20,7 @@ namespace mdem::app {
 namespace {
 
 using D = Dimension;
+constexpr double steel_density = 7850.0;  // [kg/m³], EN 1991-1-1 table A.4
 
 // Where a material comes from. Files are read when first needed: for the default packing (a
 // structure without `packing.kind` is packed the way its material was calibrated), or when a
@@ -171,8 +174,49 @@ void set_length(const Node& s, const char* key, T& field) {
   if (auto v = s.optional(key)) field = v->quantity_positive(D::length);
 }
 
+// The bars of an RC template (structure.rebars; docs/input-format.md, "Reinforcement"): their
+// diameter, how many run side by side in one layer of the slice, and the steel grade. They become
+// the steel area and law of the rebar division's springs (solver/laws/steel_bar.hpp).
+struct SteelGrade {
+  std::string name = "B500B";
+  double modulus = 200e9, yield = 500e6, ultimate = 540e6, rupture_strain = 0.05;  // EN 1992-1-1 annex C, class B
+};
+struct Reinforcement {
+  bool built = false;          // the template made bars (rc_pier)
+  double bar_diameter = 0.020; // [m]
+  double per_layer = 0.0;      // bars of one layer within the slice thickness; 0: thickness / spacing
+  double spacing = 0.150;      // [m] out of plane, when per_layer is not given
+  int layers = 2;              // bar lines across the width (rebars.count)
+  double width = 0.0, thickness = 0.0, link = 0.0;  // member width and thickness; rebar disc spacing [m]
+  SteelGrade steel;
+  double bars_in_slice() const { return per_layer > 0.0 ? per_layer : thickness / spacing; }
+  double area_per_layer() const { return bars_in_slice() * 0.25 * 3.141592653589793 * bar_diameter * bar_diameter; }
+  double ratio() const { return layers * area_per_layer() / (width * thickness); }
+};
+
+SteelGrade read_steel(const Node& n) {
+  SteelGrade g;
+  if (n.is_scalar()) {
+    const std::string w = n.choice({"B500B", "B500C", "B500A"});
+    g.name = w;
+    if (w == "B500A") { g.ultimate = 1.05 * g.yield; g.rupture_strain = 0.025; }
+    if (w == "B500C") { g.ultimate = 1.15 * g.yield; g.rupture_strain = 0.075; }
+    return g;
+  }
+  n.allow_only({"E", "f_y", "f_u", "eps_u"});
+  g.name = "user-given";
+  g.modulus = n["E"].quantity_positive(D::pressure);
+  g.yield = n["f_y"].quantity_positive(D::pressure);
+  g.ultimate = n["f_u"].quantity_positive(D::pressure);
+  if (g.ultimate < g.yield) n["f_u"].fail("expected f_u ≥ f_y (" + n["f_y"].text() + ")");
+  g.rupture_strain = n["eps_u"].positive();
+  if (g.rupture_strain <= g.yield / g.modulus || g.rupture_strain >= 1.0)
+    n["eps_u"].fail("expected a strain between the yield strain f_y/E (" + std::to_string(g.yield / g.modulus) + ") and 1");
+  return g;
+}
+
 solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<MaterialSource>& sources,
-                                double* mean_diameter, structures::PackingSpec* packing_spec) {
+                                double* mean_diameter, structures::PackingSpec* packing_spec, Reinforcement* bars) {
   const std::string kind = s["template"].choice({"specimen", "frame", "wall", "framed_wall", "rc_pier", "block"});
   const auto packing = [&] {
     *packing_spec = read_packing(s["packing"], sources, mean_diameter);
@@ -241,7 +285,13 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     if (auto r = s.optional("rebars")) {
-      r->allow_only({"length", "count", "cover", "diameter", "anchored"});
+      r->allow_only({"length", "count", "cover", "diameter", "anchored", "bar_diameter", "bars_per_layer", "spacing",
+                     "steel"});
+      if (auto v = r->optional("bar_diameter")) bars->bar_diameter = v->quantity_positive(D::length);
+      if (r->has("bars_per_layer") && r->has("spacing")) (*r)["spacing"].fail("expected bars_per_layer or spacing, not both");
+      if (auto v = r->optional("bars_per_layer")) bars->per_layer = v->positive();
+      if (auto v = r->optional("spacing")) bars->spacing = v->quantity_positive(D::length);
+      if (auto v = r->optional("steel")) bars->steel = read_steel(*v);
       if (auto v = r->optional("length")) spec.rebars.length = structures::rebar_length_from(v->choice({"long", "short"}), v->path());
       if (auto v = r->optional("count")) {
         const int64_t c = v->integer();
@@ -253,7 +303,17 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
       if (auto v = r->optional("anchored")) spec.rebars.anchored = v->boolean();
     }
     spec.ground = read_ground(s.optional("ground"));
-    return structures::make_rc_pier(spec, seed);
+    solver::Assembly a = structures::make_rc_pier(spec, seed);
+    bars->built = true;
+    bars->layers = spec.rebars.count;
+    bars->width = spec.width;
+    bars->thickness = spec.thickness;
+    bars->link = spec.rebars.diameter > 0.0 ? spec.rebars.diameter : packing_spec->typical();
+    const double steel = bars->area_per_layer();
+    if (steel >= 0.5 * bars->link * spec.thickness)
+      s["rebars"].fail("expected bars that fit in their discs: " + std::to_string(steel * 1e6) + " mm² of steel per layer in a " +
+                       std::to_string(bars->link * 1e3) + " mm disc of a " + std::to_string(spec.thickness) + " m slice");
+    return a;
   }
   // block: the benchmark lattice (nx × nz equal discs) on ground rows or between platens.
   s.allow_only({"template", "nx", "nz", "diameter", "thickness", "support"});
@@ -421,9 +481,10 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   for (const auto& [key, node] : mats.entries()) sources.emplace_back(node);
 
   double mean_diameter = 0.0;
+  Reinforcement bars;
   structures::PackingSpec packing;  // the materials are checked against it (and adapted, if allowed)
   try {
-    model.assembly = read_structure(root["structure"], model.settings.seed, sources, &mean_diameter, &packing);
+    model.assembly = read_structure(root["structure"], model.settings.seed, sources, &mean_diameter, &packing, &bars);
   } catch (const InputError& e) {
     rethrow_located(root, e, {{"packing", "structure.packing"}, {"region", "structure"}, {"block", "structure"}});
   }
@@ -440,6 +501,11 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     cache.emplace_back(key, read_material(sources[at], t, mean_diameter, packing, options, &sc.warnings));
     return cache.back().second;
   };
+  if (bars.built)
+    for (const char* k : {"rebar", "steel"})
+      if (mats.has(k))
+        mats[k].fail("expected no material for the bars: a rebar disc is the concrete around the bar, and the steel is "
+                     "structure.rebars (bar_diameter, bars_per_layer or spacing, steel: B500B | B500C | {E, f_y, f_u, eps_u})");
   for (const auto& division : model.assembly.division_names) {
     std::string key;
     for (const char* candidate : {division.c_str(), division == "rebar" ? "steel" : "", "concrete", "default"})
@@ -456,6 +522,28 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
       mats.fail("no material for division `" + division + "`; give `materials." + division + "` or `materials.concrete`");
     model.materials.push_back(material_named(key));
     sc.material_names.push_back(key);
+    if (bars.built && division == "rebar") {
+      // The concrete with a bar in it (solver/laws/steel_bar.hpp): the steel area of one bar line in
+      // the slice, the grade's law, and the steel's extra mass over the concrete it displaces,
+      // (ρ_s − ρ_c)·A_s per metre of bar, spread over the rebar disc (bulk density: × φ).
+      solver::Material& m = model.materials.back();
+      const SteelGrade& g = bars.steel;
+      m.bar_area = bars.area_per_layer();
+      m.bar_modulus = g.modulus;
+      m.bar_yield = g.yield;
+      m.bar_rupture_strain = g.rupture_strain;
+      m.bar_hardening = (g.ultimate - g.yield) / (g.rupture_strain - g.yield / g.modulus);
+      const double r = 0.5 * bars.link;
+      m.density += m.packing_fraction * (steel_density - m.density) * m.bar_area * bars.link / (3.141592653589793 * r * r * t);
+      sc.material_names.back() += " with bars";
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "reinforcement: %d layers of %.3g Ø%.0f mm %s bars per %.3g m slice (%.0f mm² per layer), "
+                    "longitudinal ratio %.3f %% of %.3g × %.3g m",
+                    bars.layers, bars.bars_in_slice(), bars.bar_diameter * 1e3, g.name.c_str(), t,
+                    m.bar_area * 1e6, 100.0 * bars.ratio(), bars.width, bars.thickness);
+      sc.facts.push_back(line);
+    }
   }
   for (const auto& [key, node] : mats.entries()) {
     bool used = false;
@@ -473,24 +561,82 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   // Loads.
   solver::Loads& loads = model.loads;
   const Node load = root["load"];
-  load.allow_only({"gravity", "gravity_ramp", "platen", "ground_motion", "top_mass"});
+  load.allow_only({"gravity", "gravity_ramp", "platen", "ground_motion", "top_mass", "cap_depth"});
+  if (load.has("cap_depth") && !load.has("top_mass")) load["cap_depth"].fail("expected top_mass beside it (the deck's mass)");
   if (auto v = load.optional("top_mass")) {
-    // Superimposed mass (slab, deck) shared equally by the free discs of the top three rows
-    // (a cap, so no single row of bonds carries the whole inertia of the deck).
+    // The deck (slab, bridge superstructure) is a rigid cap (docs/structures.md, "The deck"): the
+    // free discs whose centres lie within cap_depth of the structure's top become the division
+    // "cap", unbreakable and stiffened with the deck's mass so that they move as one body, tied to
+    // the members below by those members' own pore-springs (Material::cap). The deck's mass is
+    // spread over the cap's discs in proportion to their own, so the cap is uniform and no disc
+    // of the structure below is heavier than its material makes it.
     const double mass = v->quantity_positive(D::mass);
-    const solver::Assembly& a = model.assembly;
-    double ztop = -1e300, rmax = 0.0;
+    solver::Assembly& a = model.assembly;
+    double ztop = -1e300, dmax = 0.0;
     for (std::size_t k = 0; k < a.size(); ++k)
       if (a.support[k] == 0) {
-        ztop = std::max(ztop, a.z[k]);
-        rmax = std::max(rmax, a.radius[k]);
+        ztop = std::max(ztop, a.z[k] + a.radius[k]);
+        dmax = std::max(dmax, 2.0 * a.radius[k]);
       }
+    const double depth = load.has("cap_depth") ? load["cap_depth"].quantity_positive(D::length) : 2.0 * dmax;
     std::vector<std::size_t> top;
     for (std::size_t k = 0; k < a.size(); ++k)
-      if (a.support[k] == 0 && a.z[k] > ztop - 4.5 * rmax) top.push_back(k);
-    if (top.empty()) v->fail("the structure has no free discs to carry it");
+      if (a.support[k] == 0 && a.z[k] > ztop - depth) top.push_back(k);
+    // Only discs held by at least two pore-springs (eq. 3's range) to others of the cap: a random
+    // packing leaves a disc at a corner with a single bond, and a cap disc carries 50–300× its
+    // own mass of deck, a pendulum that never settles. Dropped discs stay in their member.
+    for (bool dropped = true; dropped;) {
+      dropped = false;
+      for (std::size_t u = 0; u < top.size(); ++u) {
+        const std::size_t i = top[u];
+        const double alpha = model.materials[static_cast<std::size_t>(a.division[i])].alpha;
+        int held = 0;
+        for (std::size_t j : top)
+          if (j != i && std::hypot(a.x[j] - a.x[i], a.z[j] - a.z[i]) < alpha * (a.radius[i] + a.radius[j])) ++held;
+        if (held < 2) {
+          top.erase(top.begin() + static_cast<std::ptrdiff_t>(u));
+          dropped = true;
+          break;
+        }
+      }
+    }
+    std::vector<int64_t> from(model.materials.size(), 0);
+    for (std::size_t k : top) ++from[static_cast<std::size_t>(a.division[k])];
+    if (top.size() < 2) v->fail("the structure has fewer than two free discs within cap_depth of its top to carry it");
+    if (top.size() * 2 > a.size()) (load.has("cap_depth") ? load["cap_depth"] : *v).fail("expected a cap of less than half the structure's discs (a smaller cap_depth)");
+    const auto host = static_cast<std::size_t>(std::max_element(from.begin(), from.end()) - from.begin());
+    const int32_t cap = a.division_index("cap");
+    for (std::size_t dv = 0; dv < model.materials.size(); ++dv)
+      if (a.division_names[dv] != "ground" && a.division_names[dv] != "platen")
+        a.joints.push_back({cap, static_cast<int32_t>(dv), solver::JointKind::bonded});
+    double own = 0.0;
+    for (std::size_t k : top) {
+      const solver::Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
+      own += m.density / m.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness;
+    }
+    solver::Material capm = model.materials[host];
+    capm.cap = true;
+    capm.bar_area = 0.0;
+    capm.beta = 1e9;        // never breaks by tension
+    capm.cohesion = 1e30;   // nor by shear
+    capm.softening_opening = 0.0;
+
+    const double heavier = (own + mass) / own;  // its springs stiffen with its mass: its own vibrations as fast as the concrete's
+    capm.kn_pore *= heavier; capm.ks_pore *= heavier; capm.kn_contact *= heavier; capm.ks_contact *= heavier;
+    model.materials.push_back(capm);
+    sc.material_names.push_back("cap (" + sc.material_names[host] + ", rigid)");
     model.added_mass.assign(a.size(), 0.0);
-    for (std::size_t k : top) model.added_mass[k] = mass / static_cast<double>(top.size());
+    double zmin = 1e300;
+    for (std::size_t k : top) {
+      const solver::Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
+      model.added_mass[k] = mass * (m.density / m.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness) / own;
+      a.division[k] = cap;
+      zmin = std::min(zmin, a.z[k]);
+    }
+    char line[240];
+    std::snprintf(line, sizeof line, "deck: a rigid cap of %zu discs from z = %.3g m to the top (%.3g m), %.4g kg of deck on %.4g kg of its own",
+                  top.size(), zmin, ztop, mass, own);
+    sc.facts.push_back(line);
   }
   if (auto g = load.optional("gravity")) {
     const std::string w = g->text();

@@ -16,6 +16,7 @@ struct Scenario {
   std::string record;             // what drives it, for the run facts ("sine 980 gal, 0.2 s", file name)
   std::vector<std::string> material_names;  // per division
   std::vector<std::string> warnings;        // said once at start (e.g. particle size ≠ calibration size)
+  std::vector<std::string> facts;           // what the input built, printed and kept in /meta/facts (e.g. reinforcement)
 };
 
 struct ScenarioOptions {

@@ -20,7 +20,8 @@ struct RunMeta {
   double mean_interactions = 0;  // bonds + contacts per step
   bool complete = false;
   bool has_complete = false;
-  std::vector<std::string> warnings;  // /meta/warnings: what the run warned of at its start
+  std::vector<std::string> warnings;
+  std::vector<std::string> facts;     // /meta/facts: what the input built (reinforcement, cap)  // /meta/warnings: what the run warned of at its start
 };
 
 // /cracks/*: one row per pore-spring that broke.

@@ -8,14 +8,15 @@ structure:
   height: 3.0 m
   thickness: 0.5 m
   packing: {diameter: 100 mm}   # random, C30's 5–10 mm grading scaled to a 100 mm mean (67–134 mm); coarse, so the whole record runs in minutes
-  rebars: {length: long, count: 2, cover: 150 mm}
+  # Two layers (one near each face) of 4 Ø25 B500B bars in the 0.5 m slice: 1963 mm² per layer,
+  # longitudinal ratio 0.785 %. Each layer is a line of rebar discs: concrete with the bars in it.
+  rebars: {length: long, count: 2, cover: 150 mm, bar_diameter: 25 mm, bars_per_layer: 4, steel: B500B}
 materials:
   concrete: ../materials/c30.material.yaml        # calibrated on a random packing (softening, G_f fitted)
-  rebar: ../materials/steel.material.yaml      # B500, E = 200 GPa
 load:
   gravity: on
   gravity_ramp: 50 ms
-  top_mass: 35000 kg            # the deck the pier carries (35 t over this 0.5 m slice)
+  top_mass: 35000 kg            # the deck the pier carries (35 t over this 0.5 m slice): a rigid cap of the top two disc sizes
   ground_motion:
     apply: support
     kind: record

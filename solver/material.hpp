@@ -27,6 +27,10 @@ struct Material {
   double bar_yield = 500e6;          // f_y [Pa]
   double bar_hardening = 0.0;        // E_h [Pa], slope from (ε_y, f_y) to (ε_u, f_u)
   double bar_rupture_strain = 0.05;  // ε_u
+  // A rigid cap (the deck a structure carries): its own springs never break, and a pair of a cap
+  // disc with a disc of another division takes that division's material, as a support does
+  // (pair_params.hpp), so the joint to the cap is the member's own and a bar anchors in the cap.
+  bool cap = false;
 };
 
 }  // namespace mdem::solver

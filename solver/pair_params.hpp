@@ -30,8 +30,9 @@ struct PairTable {
 // Same division: its own material. Different divisions: contacts combine the two element
 // springs in series (each disc contributes half the gap); a bonded joint takes the weaker
 // of the two materials' pore-spring parameters, one by one. A support division (ground,
-// platens: prescribed, rigid) takes the material of the member it holds, so a rebar is
-// anchored in the ground with the rebar's strength and concrete with the concrete's.
+// platens: prescribed, rigid) and a cap (Material::cap) take the material of the member they
+// hold, so a rebar is anchored in the ground (and in the cap) with the rebar's strength and
+// concrete with the concrete's.
 PairTable make_pair_table(const std::vector<Material>& materials, const std::vector<Joint>& joints,
                           const std::vector<bool>& support_division = {});
 

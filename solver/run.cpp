@@ -154,7 +154,7 @@ RunOutcome run(Simulation& sim, const RunOptions& opt) {
     // Cadences in whole steps, so the output times do not depend on round-off.
     loop.frame_every = std::max<int64_t>(1, static_cast<int64_t>(std::llround(opt.frames_every / dt)));
     loop.series_every = std::max<int64_t>(1, static_cast<int64_t>(std::llround(opt.series_every / dt)));
-    writer = std::make_unique<RunWriter>(opt.output, sim, opt.scenario_path, opt.warnings);
+    writer = std::make_unique<RunWriter>(opt.output, sim, opt.scenario_path, opt.facts, opt.warnings);
     const Observables o = sim.observe();
     watch.start(sim, o, loop.energy);
     writer->write_series(sim, o);

@@ -36,6 +36,9 @@ struct RunOptions {
   // What the input said at the start that a reader of the results must know (a material used
   // at another particle size, ...): kept in /meta/warnings, shown in the report.
   std::vector<std::string> warnings;
+  // What the input built that is not in the model's arrays (the reinforcement and its ratio, ...):
+  // kept in /meta/facts, listed in the report.
+  std::vector<std::string> facts;
 };
 
 struct RunOutcome {

@@ -52,7 +52,7 @@ const char* const kSetPaths[] = {
     "/cracks/cause", "/cracks/x", "/cracks/z"};
 const char* const kSeriesNames[] = {"time", "ground_acceleration", "ground_displacement", "base_shear",
                                     "top_displacement", "kinetic_energy", "strain_energy", "platen_force",
-                                    "platen_displacement", "lateral_strain", "fracture_work"};
+                                    "platen_displacement", "lateral_strain", "fracture_work", "base_vertical"};
 constexpr std::size_t kSeriesCount = std::size(kSeriesNames);
 
 }  // namespace
@@ -177,7 +177,7 @@ struct RunWriter::Impl {
   void write_cracks(const Simulation& sim);
 };
 
-RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path,
+RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path, const std::vector<std::string>& facts,
                      const std::vector<std::string>& warnings)
     : impl_(std::make_unique<Impl>(path)) {
   Impl& w = *impl_;
@@ -209,6 +209,7 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
 
   f.write_strings("/divisions/name", model.assembly.division_names);
   if (!warnings.empty()) f.write_strings("/meta/warnings", warnings);
+  if (!facts.empty()) f.write_strings("/meta/facts", facts);
   f.write_strings("/supports/name", model.assembly.support_names);
   std::vector<double> radius(w.n);
   for (std::size_t k = 0; k < w.n; ++k) radius[k] = d.kin[k].radius;
@@ -352,7 +353,7 @@ void RunWriter::write_series(const Simulation& sim, const Observables& o) {
   Impl& w = *impl_;
   const double row[] = {o.time, o.ground_acceleration, o.ground_displacement, o.base_shear, o.top_displacement,
                         o.kinetic_energy, o.strain_energy, o.platen_force, o.platen_displacement, o.lateral_strain,
-                        o.fracture_work};
+                        o.fracture_work, o.base_vertical};
   static_assert(std::size(row) == kSeriesCount);
   for (std::size_t k = 0; k < kSeriesCount; ++k) w.series_rows[k].push_back(row[k]);
   w.rows_ct.push_back(o.cracks_tension);

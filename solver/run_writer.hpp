@@ -15,7 +15,7 @@ namespace mdem::solver {
 class RunWriter {
  public:
   // A new run: NAME.partial with /meta and the fixed datasets.
-  RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path,
+  RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path, const std::vector<std::string>& facts,
             const std::vector<std::string>& warnings = {});
   // A resumed run: copies `checkpoint_file` to NAME.partial, restores sim and *loop from its
   // /checkpoint, cuts every appendable dataset back to its rows at the checkpoint and removes

@@ -87,7 +87,7 @@ void Simulation::Impl::setup() {
   // A division whose discs are all supports is a support division (ground, platens).
   std::vector<bool> support_division(a.division_names.size(), true);
   for (std::size_t k = 0; k < n; ++k)
-    if (d.support[k] == 0) support_division[static_cast<std::size_t>(d.division[k])] = false;
+    if (d.support[k] == 0 && !model.materials[d.division[k]].cap) support_division[static_cast<std::size_t>(d.division[k])] = false;
   table = make_pair_table(model.materials, a.joints, support_division);
 
   double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
@@ -661,7 +661,10 @@ Observables Simulation::observe() const {
     if (d.support[k] == 0)
       ke += 0.5 * d.mass[k] * (d.kin[k].vx * d.kin[k].vx + d.kin[k].vz * d.kin[k].vz +
                                0.5 * d.kin[k].radius * d.kin[k].radius * d.kin[k].omega * d.kin[k].omega);
-    if (s.ground_group != 0 && d.support[k] == s.ground_group) o.base_shear += d.fx[k];
+    if (s.ground_group != 0 && d.support[k] == s.ground_group) {
+      o.base_shear += d.fx[k];
+      o.base_vertical -= d.fz[k];
+    }
     if (s.platen_top != 0 && d.support[k] == s.platen_top) o.platen_force += d.fz[k];
   }
   o.kinetic_energy = ke;

@@ -26,6 +26,7 @@ struct Observables {
   double time = 0.0;
   double ground_acceleration = 0.0, ground_displacement = 0.0;
   double base_shear = 0.0, top_displacement = 0.0;
+  double base_vertical = 0.0;  // downward force the structure exerts on the ground supports [N]
   double kinetic_energy = 0.0, strain_energy = 0.0;
   double fracture_work = 0.0;  // energy the pore-springs have dissipated by cracking [J]
   int64_t cracks_tension = 0, cracks_shear = 0;

@@ -1,5 +1,6 @@
 # Paper Fig. 10 (model 2): RC pier whose rebars reach only half the height, sine of 980 gal and
-# 0.2 s period; steel E = 15 × concrete. Expect, besides the shear cracks, a horizontal crack at the height where
+# 0.2 s period. The paper's bars are stiff discs of E = 15 × E_c;
+# here they are bars by diameter and grade (values below: paper or mdem, key by key). Expect, besides the shear cracks, a horizontal crack at the height where
 # the bars end (Off-Urakawa 1982, paper Photo 6).
 name: RC pier, short rebars, 980 gal sine (paper Fig. 10)
 seed: 1
@@ -9,14 +10,15 @@ structure:
   height: 3.0 m
   thickness: 0.5 m
   packing: {kind: triangular, diameter: 50 mm}
-  rebars: {length: short, count: 2, cover: 125 mm}
+  # paper: two bars, short; cover, bar size and steel not stated. mdem: cover 125 mm, 4 Ø25 B500B per
+  # layer in the 0.5 m slice (ρ_l = 0.785 %), the bars the paper's E = 15·E_c stood for.
+  rebars: {length: short, count: 2, cover: 125 mm, bar_diameter: 25 mm, bars_per_layer: 4, steel: B500B}
 materials:
   concrete: ../../materials/c30-triangular.material.yaml
-  rebar: {file: ../../materials/steel.material.yaml, stiffness_scale: 2.475}   # paper: E = 15 × E_c = 495 GPa
 load:
   gravity: on
   gravity_ramp: 20 ms
-  top_mass: 35000 kg            # the deck the pier carries (35 t over this 0.5 m slice)
+  top_mass: 35000 kg            # mdem: the deck the pier carries (35 t over this 0.5 m slice), a rigid cap
   ground_motion: {apply: support, kind: sine, amplitude: 980 gal, period: 0.2 s, cycles: 5, ramp_cycles: 1}
 duration: 1.0 s
 damping: {ratio: 0.02, frequency: 5 Hz}

@@ -108,4 +108,4 @@ void check(const std::string& name, const std::string& scenario, double duration
 
 TEST(Golden, Fig4SpecimenCompressionFirstCracks) { check("fig4-compression", "paper/fig4-specimen-compression.yaml", 0.02); }
 
-TEST(Golden, Fig10ShortRebarPierUnderSine) { check("fig10-short-rebars", "paper/fig10-rc-short-rebars-sine.yaml", 0.06); }
+TEST(Golden, Fig10ShortRebarPierUnderSine) { check("fig10-short-rebars", "paper/fig10-rc-short-rebars-sine.yaml", 0.05); }

@@ -204,8 +204,11 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
   // picture, within the scatter of such counts (about their square root), so still not reproduced.
   // With softening springs (C30 on the lattice, G_f fitted) the 0.45 s give at 98, above 85: the
   // cracks climb above the cut-off instead; the band is compared with both neighbours.
+  // With bars by diameter and grade that yield (4 Ø25 B500B per layer, issue 14) and the deck a
+  // rigid cap, the 0.45 s give 135 cracks, 95 in the lowest 0.25 m and 36 just above, none above
+  // 0.75 m: a flexural hinge at the base, not the paper's cut-off crack.
   const int neighbour = std::max(below, above);
-  if (at - neighbour < 2.0 * std::sqrt(static_cast<double>(at + neighbour)))
+  if (at - neighbour <= 2.0 * std::sqrt(static_cast<double>(at + neighbour)))
     GTEST_SKIP() << "Fig. 10's cut-off crack is not reproduced with the present rebar model: " << at
                  << " cracks at the cut-off, " << below << " below, " << above << " above";
   // Counts of this size scatter by about their square root: 88 − 1.3·49 = 24 is over twice

@@ -42,8 +42,7 @@ TEST(RunWarnings, KeptInTheRunFileAndShownInTheReport) {
   const std::string src = std::string(MDEM_SOURCE_DIR);
   std::string text = read_text(src + "/scenarios/paper/fig10-rc-short-rebars-sine.yaml");
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"../../materials/c30-triangular.material.yaml",
-                                                                     src + "/materials/c30.material.yaml"},
-                                 {"../../materials/steel.material.yaml", src + "/materials/steel.material.yaml"}}) {
+                                                                     src + "/materials/c30.material.yaml"}}) {
     const auto at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -56,8 +55,8 @@ TEST(RunWarnings, KeptInTheRunFileAndShownInTheReport) {
                           (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "err.txt");
   const std::vector<std::string> said = warnings_in(read_text(dir / "err.txt"));
-  // The concrete: another packing and another particle size; the steel likewise.
-  ASSERT_GE(said.size(), 3u) << read_text(dir / "err.txt");
+  // The concrete: another packing and another particle size (the bars are the concrete's).
+  ASSERT_GE(said.size(), 2u) << read_text(dir / "err.txt");
   bool packing = false;
   for (const auto& w : said)
     packing = packing || w.rfind("materials.concrete: calibrated on a random packing, used on a triangular one", 0) == 0;

@@ -6,11 +6,10 @@ structure:
   height: 0.9 m
   thickness: 0.5 m
   packing: {kind: random, min_diameter: 40 mm, max_diameter: 60 mm}
-  rebars: {length: short, count: 3, cover: 60 mm, diameter: 30 mm, anchored: false}
+  rebars: {length: short, count: 3, cover: 60 mm, diameter: 30 mm, anchored: false, bar_diameter: 12 mm, spacing: 150 mm, steel: B500C}
   ground: {rows: 3, margin: 0 m}
 materials:
   concrete: ../../fuzz/seeds/material/fuzz-c30.material.yaml
-  steel: {file: ../../fuzz/seeds/material/fuzz-c30.material.yaml, stiffness_scale: 15}
 load:
   gravity: on
   gravity_ramp: 50 ms
