@@ -49,6 +49,7 @@ add_subdirectory(records)
 add_subdirectory(structures)
 add_subdirectory(calibrate)
 add_subdirectory(reports)
+add_subdirectory(validation)
 add_subdirectory(app)
 
 if(MDEM_BUILD_TESTS)
