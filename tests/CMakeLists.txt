@@ -25,6 +25,7 @@ mdem_folder_tests(structures mdem_structures mdem_solver)
 mdem_folder_tests(calibrate mdem_calibrate)
 mdem_folder_tests(reports mdem_reports mdem_h5 nlohmann_json::nlohmann_json)
 mdem_folder_tests(app mdem_app)
+mdem_folder_tests(validation mdem_validation)
 
 # Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
 # `slow_under_sanitizers`; the sanitized step of `make test` leaves them out
