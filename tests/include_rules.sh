@@ -15,9 +15,10 @@ records/support_motion.hpp records/time_series.hpp records/units.hpp
 structures/templates.hpp structures/packing.hpp structures/measure.hpp structures/geometry.hpp structures/rng.hpp
 calibrate/calibrate.hpp calibrate/curves.hpp calibrate/elastic.hpp calibrate/journal.hpp calibrate/lab_test.hpp
 reports/report.hpp reports/calibration_report.hpp
+validation/section_analysis.hpp
 "
 # app/ is the top: only bench/ and fuzz/ use mdem_app, and they drive its readers directly.
-libs="h5 solver records structures calibrate reports"
+libs="h5 solver records structures calibrate reports validation"
 bad=0
 for dir in $libs app bench fuzz; do
   [ -d "$dir" ] || continue
