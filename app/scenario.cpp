@@ -462,6 +462,82 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   return ts;
 }
 
+// load.pushover (docs/loads.md, "Pushover"): the deck's cap driven sideways along a monotonic
+// ramp or a cyclic drift history (FEMA 461's protocol shape: each amplitude `repeat` times,
+// triangular at constant speed), under a constant axial load; drift = the cap's displacement over
+// the height of its centre of mass above the base (z = 0).
+void read_pushover(const Node& po, const Node& load, Scenario& sc) {
+  solver::Model& model = sc.model;
+  if (load.has("ground_motion")) po.fail("expected either ground_motion or pushover, not both");
+  if (load.has("platen")) po.fail("expected either platen or pushover, not both");
+  po.allow_only({"axial_load", "start", "speed", "drift", "cycles", "repeat", "actuator_frequency"});
+  const auto& names = model.assembly.division_names;
+  const auto cap = std::find(names.begin(), names.end(), "cap");
+  if (cap == names.end()) po.fail("expected load.top_mass beside it: the pushover drives the deck's cap");
+  const auto division = static_cast<int32_t>(cap - names.begin());
+  const solver::Assembly& a = model.assembly;
+  double m = 0.0, mz = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a.division[k] == division) {
+      const solver::Material& mat = model.materials[static_cast<std::size_t>(division)];
+      const double mk = mat.density / mat.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness +
+                        (k < model.added_mass.size() ? model.added_mass[k] : 0.0);
+      m += mk;
+      mz += mk * a.z[k];
+    }
+  const double height = mz / m;
+  solver::Actuator& act = model.loads.actuator;
+  act.division = division;
+  if (auto v = po.optional("axial_load")) act.axial_force = v->quantity_non_negative(D::force);
+  if (auto v = po.optional("actuator_frequency")) act.frequency = v->quantity_positive(D::frequency);
+  const double start = po.has("start") ? po["start"].quantity_non_negative(D::time)
+                                       : std::max(0.1, 3.0 * model.loads.gravity_ramp);
+  const double speed = po["speed"].quantity_positive(D::velocity);
+  act.time = {0.0, start};
+  act.target = {0.0, 0.0};
+  auto go_to = [&](double u) {
+    act.time.push_back(act.time.back() + std::abs(u - act.target.back()) / speed);
+    act.target.push_back(u);
+  };
+  std::ostringstream what;
+  if (po.has("drift") == po.has("cycles")) po.fail("expected `drift` (monotonic) or `cycles` (a list of drift amplitudes)");
+  if (auto v = po.optional("drift")) {
+    const double drift = v->quantity_positive(D::dimensionless);
+    if (drift > 0.5) v->fail("expected a drift of at most 50 %");
+    go_to(drift * height);
+    what << "pushover to " << v->text() << " drift";
+  } else {
+    int repeat = 2;
+    if (auto r = po.optional("repeat")) {
+      const int64_t n = r->integer();
+      if (n < 1 || n > 10) r->fail("expected a whole number from 1 to 10");
+      repeat = static_cast<int>(n);
+    }
+    const auto items = po["cycles"].items();
+    if (items.empty() || items.size() > 50) po["cycles"].fail("expected a list of 1 to 50 drift amplitudes");
+    for (const Node& c : items) {
+      const double drift = c.quantity_positive(D::dimensionless);
+      if (drift > 0.5) c.fail("expected a drift of at most 50 %");
+      for (int k = 0; k < repeat; ++k) {
+        go_to(drift * height);
+        go_to(-drift * height);
+      }
+    }
+    go_to(0.0);
+    what << "cyclic pushover, " << items.size() << " drift amplitudes × " << repeat;
+  }
+  what << " at " << po["speed"].text() << " (cap at " << height << " m, from t = " << start << " s to "
+       << act.time.back() << " s)";
+  if (act.axial_force > 0.0) what << ", axial load " << po["axial_load"].text();
+  sc.record = what.str();
+  if (model.settings.duration < act.time.back())
+    sc.warnings.push_back(po.path() + ": the history ends at " + std::to_string(act.time.back()) +
+                          " s, after the run's duration (" + std::to_string(model.settings.duration) + " s)");
+  char line[160];
+  std::snprintf(line, sizeof line, "pushover: drift is the cap's displacement over %.4g m, the height of its centre of mass", height);
+  sc.facts.push_back(line);
+}
+
 Scenario read(const Node& root, const std::string& text, const ScenarioOptions& options) {
   root.allow_only({"name", "seed", "structure", "materials", "load", "duration", "time_step", "damping", "output",
                    "threads"});
@@ -529,6 +605,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
       solver::Material& m = model.materials.back();
       const SteelGrade& g = bars.steel;
       m.bar_area = bars.area_per_layer();
+      m.bar_inertia = bars.bars_in_slice() * 3.141592653589793 * std::pow(bars.bar_diameter, 4) / 64.0;
       m.bar_modulus = g.modulus;
       m.bar_yield = g.yield;
       m.bar_rupture_strain = g.rupture_strain;
@@ -561,7 +638,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   // Loads.
   solver::Loads& loads = model.loads;
   const Node load = root["load"];
-  load.allow_only({"gravity", "gravity_ramp", "platen", "ground_motion", "top_mass", "cap_depth"});
+  load.allow_only({"gravity", "gravity_ramp", "platen", "ground_motion", "top_mass", "cap_depth", "pushover"});
   if (load.has("cap_depth") && !load.has("top_mass")) load["cap_depth"].fail("expected top_mass beside it (the deck's mass)");
   if (auto v = load.optional("top_mass")) {
     // The deck (slab, bridge superstructure) is a rigid cap (docs/structures.md, "The deck"): the
@@ -677,6 +754,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
       (*g)["apply"].fail("this structure has no ground supports; use apply: body");
     sc.record = (apply == "support" ? "support motion: " : "body acceleration: ") + sc.record;
   }
+  if (auto po = load.optional("pushover")) read_pushover(*po, load, sc);
 
   if (auto ts = root.optional("time_step")) {
     ts->allow_only({"safety", "factor", "dt"});

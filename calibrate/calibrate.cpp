@@ -771,7 +771,7 @@ FractureEnergy measure_fracture_energy(const std::vector<LabSpecimen>& specimens
     ls.strain_rate = quasi_static_strain_rate(eps_t, specimens[i].height, vbar, options.transits_tension);
     ls.sample_strain = eps_t / 500.0;
     ls.tail_fraction = 0.02;
-    ls.max_strain = 10.0 * eps_t + 20.0 * material.softening_opening / specimens[i].height;
+    ls.max_strain = 10.0 * eps_t + 40.0 * material.softening_opening / specimens[i].height;
     out.tests[i] = run_or_recall(options.journal, specimens[i], material, LabTestKind::tension, ls);
   });
   std::vector<double> g;

@@ -80,7 +80,7 @@ struct Scalars {
 struct Arrays {
   std::vector<double> kin, phi, fx, fz, moment;  // kin: x, z, vx, vz, omega, radius per disc
   std::vector<float> x_ref, z_ref;
-  std::vector<double> bond_shear, bond_softening, bar_plastic;
+  std::vector<double> bond_shear, bond_softening, bar_plastic, bar_shear;
   std::vector<uint8_t> bond_state, bar_ruptured;
   std::vector<int32_t> contact_first, contact_j;
   std::vector<double> contact_shear;
@@ -95,7 +95,7 @@ struct Arrays {
     f("kinematics", kin); f("phi", phi); f("fx", fx); f("fz", fz); f("moment", moment);
     f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state); f("bond_softening", bond_softening);
-    f("bar_plastic", bar_plastic); f("bar_ruptured", bar_ruptured);
+    f("bar_plastic", bar_plastic); f("bar_shear", bar_shear); f("bar_ruptured", bar_ruptured);
     f("contact_first", contact_first); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
     f("contact_params", contact_params);
     f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond); f("crack_i", crack_i); f("crack_j", crack_j);
@@ -149,7 +149,7 @@ Loaded load(const h5::File& f) {
   for (auto* v : {&L.a.phi, &L.a.fx, &L.a.fz, &L.a.moment}) ok = ok && v->size() == n;
   ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
   ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m && L.a.bond_softening.size() == m &&
-       L.a.bar_plastic.size() == m && L.a.bar_ruptured.size() == m &&
+       L.a.bar_plastic.size() == m && L.a.bar_shear.size() == m && L.a.bar_ruptured.size() == m &&
        L.a.contact_first.size() == n + 1 && L.a.contact_j.size() == c &&
        L.a.contact_shear.size() == c && L.a.contact_params.size() == c &&
        L.a.crack_time.size() == k && L.a.crack_i.size() == k && L.a.crack_j.size() == k && L.a.crack_x.size() == k &&
@@ -205,8 +205,8 @@ uint64_t model_fingerprint(const Model& model) {
   for (const Joint& j : a.joints) { h.value(j.a); h.value(j.b); h.value(j.kind); }
   for (const Material& m : model.materials) {
     for (double v : {m.density, m.packing_fraction, m.kn_contact, m.ks_contact, m.kn_pore, m.ks_pore, m.alpha, m.beta,
-                     m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening, m.bar_area,
-                     m.bar_modulus, m.bar_yield, m.bar_hardening, m.bar_rupture_strain})
+                     m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening, m.bar_area, m.bar_inertia,
+                     m.bar_modulus, m.bar_yield, m.bar_hardening, m.bar_rupture_strain, m.cap ? 1.0 : 0.0})
       h.value(v);
   }
   h.array(model.added_mass);
@@ -214,6 +214,8 @@ uint64_t model_fingerprint(const Model& model) {
   h.value(L.gravity); h.value(L.gravity_ramp); h.value(L.ground.apply);
   h.motion(L.ground.x); h.motion(L.ground.z);
   for (const SupportMotion& s : L.supports) { h.value(s.kind); h.value(s.vx); h.value(s.vz); }
+  h.value(L.actuator.division); h.array(L.actuator.time); h.array(L.actuator.target);
+  h.value(L.actuator.frequency); h.value(L.actuator.axial_force);
   const Settings& s = model.settings;
   for (double v : {s.dt, s.dt_safety, s.dt_factor, s.damping_ratio, s.damping_frequency, s.skin, s.bounds_margin})
     h.value(v);
@@ -241,7 +243,7 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.kin = flatten<double>(d.kin); a.phi = d.phi;
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state; a.bond_softening = im.b.softening;
-  a.bar_plastic = im.b.bar_plastic; a.bar_ruptured = im.b.bar_ruptured;
+  a.bar_plastic = im.b.bar_plastic; a.bar_shear = im.b.bar_shear; a.bar_ruptured = im.b.bar_ruptured;
   a.contact_first = im.c.first; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
   a.contact_params = im.c.params;
   for (const CrackEvent& e : im.cracks) {
@@ -293,6 +295,8 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
     if (!(xi >= 0.0 && xi <= 1.0)) throw std::runtime_error("damaged checkpoint: pore-spring softening out of [0, 1]");
   for (double ep : L.a.bar_plastic)
     if (!std::isfinite(ep)) throw std::runtime_error("damaged checkpoint: a bar's plastic strain is not finite");
+  for (double v : L.a.bar_shear)
+    if (!std::isfinite(v)) throw std::runtime_error("damaged checkpoint: a bar's dowel force is not finite");
   for (uint8_t r : L.a.bar_ruptured)
     if (r > 1) throw std::runtime_error("damaged checkpoint: a bar's rupture flag out of range");
 
@@ -303,7 +307,8 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   d.x_ref = std::move(a.x_ref); d.z_ref = std::move(a.z_ref);
   im.b.shear_force = std::move(a.bond_shear); im.b.state = std::move(a.bond_state);
   im.b.softening = std::move(a.bond_softening);
-  im.b.bar_plastic = std::move(a.bar_plastic); im.b.bar_ruptured = std::move(a.bar_ruptured);
+  im.b.bar_plastic = std::move(a.bar_plastic); im.b.bar_shear = std::move(a.bar_shear);
+  im.b.bar_ruptured = std::move(a.bar_ruptured);
   im.c.first = std::move(a.contact_first); im.c.j = std::move(a.contact_j);
   im.c.shear_force = std::move(a.contact_shear); im.c.params = std::move(a.contact_params);
   std::vector<PairForce>(im.c.size()).swap(im.c.force);  // results are recomputed before they are read

@@ -23,6 +23,7 @@ struct Material {
   // Reinforcement through the discs of this division (laws/steel_bar.hpp): the steel area per
   // bar line in the slice [m²] (0: plain concrete) and its grade.
   double bar_area = 0.0;
+  double bar_inertia = 0.0;          // I_s of those bars about their own axes [m⁴] (the dowel, laws/steel_bar.hpp)
   double bar_modulus = 200e9;        // E_s [Pa]
   double bar_yield = 500e6;          // f_y [Pa]
   double bar_hardening = 0.0;        // E_h [Pa], slope from (ε_y, f_y) to (ε_u, f_u)

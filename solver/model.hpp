@@ -31,11 +31,25 @@ struct SupportMotion {
   double vx = 0.0, vz = 0.0;  // constant_velocity [m/s]
 };
 
+// Quasi-static test of a member (docs/loads.md, "Pushover"): an actuator that drives the mean
+// horizontal displacement of one division (the cap) along a prescribed history, and a constant
+// axial force on it. The actuator is a stiff spring and dashpot between the target and the
+// division's centre of mass, K = M·(2π·f_a)², C = 2·sqrt(K·M) (critically damped), its force
+// spread over the division's discs in proportion to their mass, as an acceleration of the body
+// would be; so the cap is pushed, not held: it rotates and moves vertically freely.
+struct Actuator {
+  int32_t division = -1;            // -1: none
+  std::vector<double> time, target; // piecewise-linear target displacement [s], [m]; constant after the last
+  double frequency = 50.0;          // f_a [Hz]: the actuator–cap oscillator, well above the member's modes
+  double axial_force = 0.0;         // downward force on the division [N], ramped with gravity
+};
+
 struct Loads {
   double gravity = standard_gravity;    // g [m/s²], along −z; 0 switches it off
   double gravity_ramp = 0.0;            // time over which gravity rises linearly to g [s]
   GroundMotion ground;
   std::vector<SupportMotion> supports;  // per support group (index g−1); missing → fixed
+  Actuator actuator;
 };
 
 struct Settings {

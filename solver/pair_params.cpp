@@ -37,6 +37,7 @@ PairTable make_pair_table(const std::vector<Material>& materials, const std::vec
       // A bar runs between two discs of its own division (or into the ground that anchors it):
       // a joint between a bar's division and plain concrete has none (min of the areas).
       p.bar_area = std::min(ma.bar_area, mb.bar_area);
+      p.bar_inertia = p.bar_area > 0.0 ? ma.bar_inertia : 0.0;
       p.bar_modulus = ma.bar_modulus; p.bar_yield = ma.bar_yield; p.bar_hardening = ma.bar_hardening;
       p.bar_rupture_strain = ma.bar_rupture_strain;
       p.bonded = a == b;

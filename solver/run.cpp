@@ -53,7 +53,7 @@ class EnergyWatch {
     }
     floor_ = 0.5 * free_mass * 1e-6;
     gravity_ = model.loads.gravity;
-    body_ = gm.apply == MotionApply::body;
+    body_ = gm.apply == MotionApply::body || model.loads.actuator.division >= 0;
   }
 
   void start(const Simulation& sim, const Observables& o, EnergyAccount& acc) const {
@@ -114,6 +114,8 @@ class EnergyWatch {
   double body_power(const Simulation& sim) const {
     if (!body_) return 0.0;
     const Model& model = sim.model();
+    const double actuator = sim.actuator_power();
+    if (model.loads.ground.apply != MotionApply::body) return actuator;
     const Discs& d = sim.discs();
     const double t = sim.time();
     const double ax = model.loads.ground.x.empty() ? 0.0 : -model.loads.ground.x.acc_at(t);
@@ -121,7 +123,7 @@ class EnergyWatch {
     double px = 0.0, pz = 0.0;
     for (std::size_t k = 0; k < d.size(); ++k)
       if (d.support[k] == 0) { px += d.mass[k] * d.kin[k].vx; pz += d.mass[k] * d.kin[k].vz; }
-    return ax * px + az * pz;
+    return ax * px + az * pz + actuator;
   }
 
   std::vector<int32_t> moving_;

@@ -52,7 +52,8 @@ const char* const kSetPaths[] = {
     "/cracks/cause", "/cracks/x", "/cracks/z"};
 const char* const kSeriesNames[] = {"time", "ground_acceleration", "ground_displacement", "base_shear",
                                     "top_displacement", "kinetic_energy", "strain_energy", "platen_force",
-                                    "platen_displacement", "lateral_strain", "fracture_work", "base_vertical"};
+                                    "platen_displacement", "lateral_strain", "fracture_work", "base_vertical",
+                                    "actuator_force", "actuator_displacement"};
 constexpr std::size_t kSeriesCount = std::size(kSeriesNames);
 
 }  // namespace
@@ -353,7 +354,7 @@ void RunWriter::write_series(const Simulation& sim, const Observables& o) {
   Impl& w = *impl_;
   const double row[] = {o.time, o.ground_acceleration, o.ground_displacement, o.base_shear, o.top_displacement,
                         o.kinetic_energy, o.strain_energy, o.platen_force, o.platen_displacement, o.lateral_strain,
-                        o.fracture_work, o.base_vertical};
+                        o.fracture_work, o.base_vertical, o.actuator_force, o.actuator_displacement};
   static_assert(std::size(row) == kSeriesCount);
   for (std::size_t k = 0; k < kSeriesCount; ++k) w.series_rows[k].push_back(row[k]);
   w.rows_ct.push_back(o.cracks_tension);

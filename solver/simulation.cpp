@@ -114,6 +114,23 @@ void Simulation::Impl::setup() {
   platen_top = group_named(a, "platen_top");
   platen_bottom = group_named(a, "platen_bottom");
 
+  // The actuator's discs (a division of free discs) and their mass.
+  if (model.loads.actuator.division >= 0) {
+    const Actuator& act = model.loads.actuator;
+    if (static_cast<std::size_t>(act.division) >= a.division_names.size() || act.time.size() != act.target.size() ||
+        act.time.empty() || !(act.frequency > 0.0))
+      throw std::invalid_argument("actuator: a division that exists, a target history of matching times and a positive frequency");
+    double mx = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (d.support[k] == 0 && d.division[k] == act.division) {
+        actuator_discs.push_back(static_cast<int32_t>(k));
+        actuator_mass += d.mass[k];
+        mx += d.mass[k] * d.kin[k].x;
+      }
+    if (actuator_discs.empty()) throw std::invalid_argument("actuator: its division has no free discs");
+    actuator_x0 = mx / actuator_mass;
+    actuator_division = act.division;
+  }
   // Reference discs for drift and lateral strain, chosen once from the initial geometry.
   double zmax = -std::numeric_limits<double>::max(), zmin = std::numeric_limits<double>::max();
   double xmin = zmin, xmax = zmax;
@@ -198,6 +215,7 @@ void Simulation::Impl::create_bonds() {
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
   b.softening.assign(count, 0.0);
   b.bar_plastic.assign(count, 0.0);
+  b.bar_shear.assign(count, 0.0);
   b.bar_ruptured.assign(count, 0);
 }
 
@@ -353,6 +371,7 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
   {
     const auto [begin, end] = shares.share(thread, team);
     double started = omp_get_wtime();
+    if (thread == 0 && !actuator_discs.empty()) actuator_force();  // read after the barrier below
     // Each Verlet pair: its pore-spring (eq. 3–7, rotation included) if it has one, and its
     // element spring while the discs overlap (Coulomb slip), with their dashpots.
     for (int64_t ii = begin; ii < end; ++ii) {
@@ -369,7 +388,7 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
         const bool overlap = overlapping(ki, kj);
         if (bond < 0 && !overlap) {
           c.shear_force[q] = 0.0;
-          F[q] = {0.0f, 0.0f, 0.0f};
+          F[q] = {0.0f, 0.0f, 0.0f, 0.0f};
           continue;
         }
         const PairParams& p = P[code & ~Contacts::kBonded];
@@ -395,11 +414,13 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
           }
           fn = r.normal; fs = r.shear;
           if (p.bar_area > 0.0) {  // the steel bar beside the concrete spring
-            const laws::BarForce bar = laws::bar_spring_force(p, m.dist, m.vn, mred, b.rest_length[bond],
-                                                              b.bar_plastic[bond], b.bar_ruptured[bond] != 0);
+            const laws::BarForce bar = laws::bar_spring_force(p, m.dist, m.vn, m.vt, mred, h, b.rest_length[bond],
+                                                              b.bar_shear[bond], b.bar_plastic[bond], b.bar_ruptured[bond] != 0);
             b.bar_plastic[bond] = bar.spring.plastic;
+            b.bar_shear[bond] = bar.spring.shear;
             b.bar_ruptured[bond] = bar.spring.ruptured;
             fn += bar.normal;
+            fs += bar.shear;
           }
         }
         if (overlap) {
@@ -410,7 +431,8 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
         } else {
           c.shear_force[q] = 0.0;
         }
-        F[q] = {static_cast<float>(fn * m.nx - fs * m.nz), static_cast<float>(fn * m.nz + fs * m.nx), static_cast<float>(fs)};
+        F[q] = {static_cast<float>(fn * m.nx - fs * m.nz), static_cast<float>(fn * m.nz + fs * m.nx), static_cast<float>(fs),
+                static_cast<float>(fs * m.half_gap)};
       }
     }
 
@@ -424,23 +446,28 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
     const double ax = body ? -ground_acc_x(time) : 0.0;
     const double az = body && !model.loads.ground.z.empty() ? -model.loads.ground.z.acc_at(time) : 0.0;
     for (int64_t k = begin; k < end; ++k) {
-      // Both discs of a pair feel the moment r·f_s of the tangential force: sum f_s, scale once.
+      // Both discs of a pair feel the moment ℓ·f_s of the tangential force, ℓ = r + g/2: sum f_s
+      // and f_s·g/2, scale the first once.
       // In pair order: the pairs where k is j (their i < k), then k's own.
-      double fx = 0.0, fz = 0.0, fs = 0.0;
+      double fx = 0.0, fz = 0.0, fs = 0.0, fm = 0.0;
       for (int32_t e = pair_inc.offset[k]; e < pair_inc.offset[k + 1]; ++e) {
         const PairForce& f = F[pair_inc.pair[e]];
-        fx -= f.fx; fz -= f.fz; fs += f.fs;
+        fx -= f.fx; fz -= f.fz; fs += f.fs; fm += f.fm;
       }
       for (int32_t q = c.first[k]; q < c.first[k + 1]; ++q) {
         const PairForce& f = F[q];
-        fx += f.fx; fz += f.fz; fs += f.fs;
+        fx += f.fx; fz += f.fz; fs += f.fs; fm += f.fm;
       }
       const bool free = d.support[k] == 0;
       if (free) {
         fx += MS[k] * ax;
         fz += MS[k] * (az - g);
+        if (d.division[k] == actuator_division) {  // the actuator's share of this disc: m_k/M
+          fx += actuator_fx * MS[k] / actuator_mass;
+          fz += actuator_fz * MS[k] / actuator_mass;
+        }
       }
-      const double moment = K[k].radius * fs;
+      const double moment = K[k].radius * fs + fm;  // Σ ℓ·f_s, ℓ = r + g/2 (laws/relative_motion.hpp)
       d.fx[k] = fx; d.fz[k] = fz; d.moment[k] = moment;
       // Second half kick of the step, here while the disc is in cache (one pass over the discs
       // fewer); damping taken semi-implicitly so it never overshoots. No other disc's gather
@@ -476,6 +503,36 @@ void Simulation::Impl::finish_forces(int64_t broken_before, int64_t touching) {
     }
     break_overflow.clear();
   }
+}
+
+// The actuator's target at time t: linear between the history's points, its first value before
+// them and its last after.
+double Simulation::Impl::actuator_target(double t) const {
+  const Actuator& act = model.loads.actuator;
+  if (t <= act.time.front()) return act.target.front();
+  if (t >= act.time.back()) return act.target.back();
+  const auto it = std::upper_bound(act.time.begin(), act.time.end(), t);
+  const auto i = static_cast<std::size_t>(it - act.time.begin());
+  const double s = (t - act.time[i - 1]) / (act.time[i] - act.time[i - 1]);
+  return act.target[i - 1] + s * (act.target[i] - act.target[i - 1]);
+}
+
+// Spring and critical dashpot between the target and the division's centre of mass (model.hpp,
+// Actuator); the axial force rises with gravity's ramp. Summed in disc order: thread-independent.
+void Simulation::Impl::actuator_force() {
+  const Actuator& act = model.loads.actuator;
+  double mx = 0.0, mv = 0.0;
+  for (int32_t k : actuator_discs) {
+    mx += d.mass[k] * d.kin[k].x;
+    mv += d.mass[k] * d.kin[k].vx;
+  }
+  const double u = mx / actuator_mass - actuator_x0, v = mv / actuator_mass;
+  const double omega = 2.0 * std::numbers::pi * act.frequency;
+  const double k = actuator_mass * omega * omega, c = 2.0 * actuator_mass * omega;
+  const double h = 1e-3 / act.frequency;  // target velocity by a central difference over a short interval
+  const double target_v = (actuator_target(time + h) - actuator_target(time - h)) / (2.0 * h);
+  actuator_fx = k * (actuator_target(time) - u) + c * (target_v - v);
+  actuator_fz = -laws::gravity_at(act.axial_force, model.loads.gravity_ramp, time);
 }
 
 // A disc that moves more than a quarter of its radius in one step, or a non-finite value,
@@ -614,7 +671,8 @@ laws::PoreSpringResult Simulation::Impl::bond_spring(int32_t bond, int32_t i, in
 }
 double Simulation::Impl::bond_bar_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
   const auto q = static_cast<std::size_t>(bond);
-  return laws::bar_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.bar_plastic[q], b.bar_ruptured[q] != 0).normal;
+  return laws::bar_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.bar_shear[q], 0.0, b.bar_plastic[q],
+                          b.bar_ruptured[q] != 0).normal;
 }
 // The concrete spring and the bar beside it (laws::bar_spring), as the force pass applies them.
 double Simulation::Impl::bond_normal_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
@@ -644,6 +702,16 @@ double Simulation::contact_normal_force(std::size_t q, int32_t i_disc) const {
   return laws::contact_spring(s.table.rows[s.c.row(q)], overlap, s.c.shear_force[q], 0.0).compression;
 }
 
+double Simulation::actuator_power() const {
+  const Impl& s = *impl_;
+  double mvx = 0.0, mvz = 0.0;
+  for (int32_t k : s.actuator_discs) {
+    mvx += s.d.mass[k] * s.d.kin[k].vx;
+    mvz += s.d.mass[k] * s.d.kin[k].vz;
+  }
+  return s.actuator_discs.empty() ? 0.0 : (s.actuator_fx * mvx + s.actuator_fz * mvz) / s.actuator_mass;
+}
+
 double Simulation::mean_interactions() const {
   return impl_->steps > 0 ? impl_->interactions / static_cast<double>(impl_->steps + 1) : impl_->interactions;
 }
@@ -668,6 +736,13 @@ Observables Simulation::observe() const {
     if (s.platen_top != 0 && d.support[k] == s.platen_top) o.platen_force += d.fz[k];
   }
   o.kinetic_energy = ke;
+  if (!s.actuator_discs.empty()) {
+    double mx = 0.0;
+    for (int32_t k : s.actuator_discs) mx += d.mass[k] * d.kin[k].x;
+    o.actuator_force = s.actuator_fx;
+    o.actuator_displacement = mx / s.actuator_mass - s.actuator_x0;
+    o.actuator_power = actuator_power();
+  }
   if (!s.top_discs.empty()) {
     double sum = 0.0;
     for (const auto& r : s.top_discs) sum += d.kin[r.disc].x - r.x0;
@@ -691,7 +766,7 @@ Observables Simulation::observe() const {
     const auto k = static_cast<std::size_t>(bond);
     const double stretch = s.bond_distance(i, j) - s.b.rest_length[k];
     se += laws::pore_spring_stored_energy(p, stretch, s.bond_spring(bond, i, j, row).normal, s.b.shear_force[k]);
-    if (p.bar_area > 0.0) se += laws::bar_stored_energy(p, s.b.rest_length[k], s.bond_bar_force(bond, i, j, row));
+    if (p.bar_area > 0.0) se += laws::bar_stored_energy(p, s.b.rest_length[k], s.bond_bar_force(bond, i, j, row), s.b.bar_shear[k]);
     fw += laws::pore_spring_fracture_work(p, s.b.rest_length[k], s.b.softening[k]);
   });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {

@@ -27,6 +27,10 @@ struct Observables {
   double ground_acceleration = 0.0, ground_displacement = 0.0;
   double base_shear = 0.0, top_displacement = 0.0;
   double base_vertical = 0.0;  // downward force the structure exerts on the ground supports [N]
+  // The actuator (Loads::actuator): its horizontal force on the cap [N] and the cap's mean
+  // horizontal displacement from its start [m]; 0 without one.
+  double actuator_force = 0.0, actuator_displacement = 0.0;
+  double actuator_power = 0.0;  // what it and the axial force put in [W]
   double kinetic_energy = 0.0, strain_energy = 0.0;
   double fracture_work = 0.0;  // energy the pore-springs have dissipated by cracking [J]
   int64_t cracks_tension = 0, cracks_shear = 0;
@@ -77,6 +81,8 @@ class Simulation {
   // Spring force of every bond now, into out[bond]: N, tension positive, 0 for a crack in
   // tension (eq. 6).
   void bond_normal_forces(std::vector<double>& out) const;
+  // Power the actuator (Loads::actuator) and its axial force put into the structure now [W]; 0 without one.
+  double actuator_power() const;
   // Element-spring force of Verlet pair q (whose i is i) now: N, compression positive, 0 when apart.
   double contact_normal_force(std::size_t q, int32_t i) const;
   // Verlet pairs whose discs overlap now (element springs acting).

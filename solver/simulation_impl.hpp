@@ -58,6 +58,14 @@ struct Simulation::Impl {
   };
   std::vector<ReferenceDisc> top_discs, left_discs, right_discs;
   ReferenceDisc platen_top_disc, platen_bottom_disc;
+  // The actuator (Loads::actuator): its division's discs, their mass, the force it applies this
+  // step (computed by one thread before the pair loop, read by every thread's gather).
+  std::vector<int32_t> actuator_discs;
+  int32_t actuator_division = -1;
+  double actuator_mass = 0.0, actuator_x0 = 0.0;
+  double actuator_fx = 0.0, actuator_fz = 0.0;
+  void actuator_force();  // sets actuator_fx, actuator_fz from the current positions and velocities
+  double actuator_target(double t) const;
   std::vector<int32_t> support_discs;  // discs with prescribed motion, in index order
   std::vector<std::array<double, 2>> support_origin;  // their initial positions
   double initial_mass_height = 0.0;   // Σ m·z of the free discs at t = 0

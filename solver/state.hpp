@@ -15,12 +15,12 @@ struct Kinematics {
 };
 
 // The result of one pair (its pore-spring and element spring together) for the gather: force
-// on i (j gets −f) and the tangential force whose moment is r·f_s on both discs. Computed in
-// double, kept in float (12 bytes, not 24): rounding by at most 6·10⁻⁸ of the pair's force,
-// the same value for both discs, so action and reaction stay equal and opposite; the sums
-// per disc are in double.
+// on i (j gets −f), the tangential force f_s and f_s·g/2, so that each disc's moment is
+// r·f_s + f_s·g/2 = ℓ·f_s (laws/relative_motion.hpp). Computed in double, kept in float (16
+// bytes, not 32): rounding by at most 6·10⁻⁸ of the pair's force, the same value for both discs,
+// so action and reaction stay equal and opposite; the sums per disc are in double.
 struct PairForce {
-  float fx, fz, fs;
+  float fx, fz, fs, fm;
 };
 
 // One index per disc, SI units; 107 bytes per disc. Initial positions are not kept (the run
@@ -49,6 +49,7 @@ struct Bonds {
   std::vector<uint8_t> state;             // BondState
   std::vector<double> softening;          // ξ ∈ [0, 1] of the softening branch (laws/pore_spring.hpp)
   std::vector<double> bar_plastic;        // plastic strain ε_p of the bar beside the spring (laws/steel_bar.hpp)
+  std::vector<double> bar_shear;          // its dowel force [N]
   std::vector<uint8_t> bar_ruptured;      // 1 once that bar has ruptured
 
   std::size_t size() const { return rest_length.size(); }

@@ -24,7 +24,7 @@ mdem_folder_tests(records mdem_records)
 mdem_folder_tests(structures mdem_structures mdem_solver)
 mdem_folder_tests(calibrate mdem_calibrate)
 mdem_folder_tests(reports mdem_reports mdem_h5 nlohmann_json::nlohmann_json)
-mdem_folder_tests(app mdem_app)
+mdem_folder_tests(app mdem_app mdem_validation)
 mdem_folder_tests(validation mdem_validation)
 
 # Tests too slow to run under AddressSanitizer + UBSan. They get the CTest label
@@ -49,6 +49,8 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   Calibrate.FitsTheFractureEnergyOfTheTensionTail
   # The Fig. 4 specimen run to 6 ms, its peak against the material's f'c: 1 s in Release.
   PaperScenarios.Fig4PeaksAtItsMaterialsCalibratedStrength
+  # The validation pier pushed to 1 % drift, 0.5 M steps of 300 discs: 13 s in Release.
+  Pushover.PeakForceOfThePierMatchesSectionAnalysis
   # On-the-fly calibrations of a tiny mix through `mdem run` (two; one killed and resumed):
   # 4 s and 2.5 s in Release; not timed sanitized, where CalibrateCommand.WritesMaterialAndCurves
   # takes 11 times as long.

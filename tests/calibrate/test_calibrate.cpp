@@ -55,13 +55,16 @@ TEST(Calibrate, RecoversKnownMicroParameters) {
               mix.compressive_strength / mix.tensile_strength);
 
   o.start_cohesion_ratio = 1.25;  // half the known value
-  // Tighter than the default 3%, so the parameters must be close: 1.5% on f'c/f_t is 2.5% on κ.
+  // Tighter than the default 3%, so the parameters must be close.
   o.strength_tolerance = 0.015;
   o.modulus_tolerance = 0.015;
   o.max_evaluations = 12;
   const mc::Calibration c = mc::calibrate(mix, o);
   for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
-  EXPECT_NEAR(c.cohesion_ratio / kappa, 1.0, 0.05);
+  // With the shear at the middle of the gap (physics version 3) f'c/f_t is flatter in κ near the
+  // known point: fits 11 and 12 of the log move κ by 2% and the ratio by 0.4%, so the 1.5% strength
+  // tolerance leaves κ free by up to ~7% (measured 5.3% off with the targets met within 0.5%).
+  EXPECT_NEAR(c.cohesion_ratio / kappa, 1.0, 0.08);
   EXPECT_NEAR(c.strain_limit / eps, 1.0, 0.05);
   EXPECT_NEAR(c.material.cohesion / known.cohesion, 1.0, 0.05);
   EXPECT_NEAR((c.material.beta - 1.0) / (known.beta - 1.0), 1.0, 0.05);

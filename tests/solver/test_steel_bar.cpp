@@ -134,7 +134,7 @@ TEST(SteelBar, ReversesAtItsElasticModulusAndHardensKinematically) {
   const double rest = 0.02, eh = p.bar_hardening;
   double plastic = 0.0;
   auto at = [&](double eps) {
-    const solver::laws::BarResult r = solver::laws::bar_spring(p, rest * (1.0 + eps), rest, plastic, false);
+    const solver::laws::BarResult r = solver::laws::bar_spring(p, rest * (1.0 + eps), rest, 0.0, 0.0, plastic, false);
     plastic = r.plastic;
     return r.normal / p.bar_area;
   };
