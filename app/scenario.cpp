@@ -174,7 +174,7 @@ void set_length(const Node& s, const char* key, T& field) {
   if (auto v = s.optional(key)) field = v->quantity_positive(D::length);
 }
 
-// The bars of an RC template (structure.rebars; docs/input-format.md, "Reinforcement"): their
+// The bars of an RC template (structure.rebars; docs/method.md, "Reinforcement"): their
 // diameter, how many run side by side in one layer of the slice, and the steel grade. They become
 // the steel area and law of the rebar division's springs (solver/laws/steel_bar.hpp).
 struct SteelGrade {
@@ -462,7 +462,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   return ts;
 }
 
-// load.pushover (docs/loads.md, "Pushover"): the deck's cap driven sideways along a monotonic
+// load.pushover (docs/method.md, "Loads"): the deck's cap driven sideways along a monotonic
 // ramp or a cyclic drift history (FEMA 461's protocol shape: each amplitude `repeat` times,
 // triangular at constant speed), under a constant axial load; drift = the cap's displacement over
 // the height of its centre of mass above the base (z = 0).
@@ -641,7 +641,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   load.allow_only({"gravity", "gravity_ramp", "platen", "ground_motion", "top_mass", "cap_depth", "pushover"});
   if (load.has("cap_depth") && !load.has("top_mass")) load["cap_depth"].fail("expected top_mass beside it (the deck's mass)");
   if (auto v = load.optional("top_mass")) {
-    // The deck (slab, bridge superstructure) is a rigid cap (docs/structures.md, "The deck"): the
+    // The deck (slab, bridge superstructure) is a rigid cap (docs/method.md, "The deck"): the
     // free discs whose centres lie within cap_depth of the structure's top become the division
     // "cap", unbreakable and stiffened with the deck's mass so that they move as one body, tied to
     // the members below by those members' own pore-springs (Material::cap). The deck's mass is

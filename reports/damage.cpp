@@ -129,6 +129,44 @@ RunSummary summarize(const RunFile& run) {
     }
   }
 
+  if (run.meta().actuator_height > 0 && run.has_series("actuator_force") && run.has_series("actuator_displacement")) {
+    const std::vector<double> f = run.series("actuator_force"), u = run.series("actuator_displacement");
+    const std::vector<double> ke = run.has_series("kinetic_energy") ? run.series("kinetic_energy") : std::vector<double>{};
+    RunSummary::Pushover p;
+    p.height = run.meta().actuator_height;
+    double reach = 0.0;
+    bool quasi = true;
+    for (std::size_t k = 0; k < std::min(f.size(), u.size()); ++k) {
+      if (quasi && k < ke.size() && ke[k] > 1000.0) quasi = false;
+      if (quasi) p.quasi_static_drift = std::max(p.quasi_static_drift, u[k] / p.height);
+      if (u[k] <= reach) continue;
+      reach = u[k];
+      p.drift.push_back(u[k] / p.height);
+      p.force.push_back(f[k]);
+    }
+    if (!p.drift.empty()) {
+      const auto top = static_cast<std::size_t>(std::max_element(p.force.begin(), p.force.end()) - p.force.begin());
+      p.peak_force = p.force[top];
+      p.peak_drift = p.drift[top];
+      for (std::size_t k = 0; k <= top; ++k)
+        if (p.force[k] >= 0.75 * p.peak_force) {
+          const double d0 = k > 0 ? p.drift[k - 1] : 0.0, f0 = k > 0 ? p.force[k - 1] : 0.0;
+          const double d75 = d0 + (p.drift[k] - d0) * (0.75 * p.peak_force - f0) / std::max(p.force[k] - f0, 1e-30);
+          p.yield_drift = d75 / 0.75;
+          break;
+        }
+      p.ultimate_drift = p.drift.back();
+      for (std::size_t k = top; k < p.drift.size(); ++k)
+        if (p.force[k] < 0.8 * p.peak_force) {
+          p.ultimate_drift = p.drift[k];
+          p.ultimate_reached = true;
+          break;
+        }
+      p.strength_loss = p.peak_force > 0 ? 1.0 - p.force.back() / p.peak_force : 0.0;
+      s.pushover = std::move(p);
+    }
+  }
+
   if (run.has_series("fracture_work")) {
     const std::vector<double> w = run.series("fracture_work");
     if (!w.empty()) s.fracture_work = w.back();

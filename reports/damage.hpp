@@ -57,6 +57,19 @@ struct RunSummary {
   double structure_height = 0, structure_width = 0;  // m, free discs at t=0
   std::optional<double> max_drift, residual_drift;   // absent without /series/top_displacement
   std::optional<double> peak_base_shear;             // N, absent without /series/base_shear
+  // A pushover (/series/actuator_force, actuator_displacement, /meta actuator_height): the envelope
+  // in the push direction (the force at each new largest drift), its peak, the yield drift of the
+  // equivalent elasto-plastic curve (Park 1988: the secant through 0.75·peak, extended to the
+  // peak), the ultimate drift (where the envelope first falls below 0.8·peak after it, or the last
+  // drift reached), the strength loss at the last drift, and the drift up to which the test was
+  // quasi-static (kinetic energy below 1 kJ; after that the force is an impact, not a resistance).
+  struct Pushover {
+    double height = 0, peak_force = 0, peak_drift = 0, yield_drift = 0, ultimate_drift = 0, strength_loss = 0;
+    double quasi_static_drift = 0;
+    bool ultimate_reached = false;  // the envelope fell below 0.8·peak
+    std::vector<double> drift, force;  // the envelope
+  };
+  std::optional<Pushover> pushover;
   std::optional<double> fracture_work;               // J dissipated by cracking at the end, /series/fracture_work
   DamageState state_by_index = DamageState::none;
   std::optional<DamageState> state_by_drift;

@@ -115,6 +115,15 @@ std::string damage(const RunReport& r) {
   row("residual drift", s.residual_drift ? pct(*s.residual_drift) : "&ndash;");
   row("peak base shear", s.peak_base_shear ? num(*s.peak_base_shear / 1000) + " kN" : "&ndash;");
   row("energy dissipated by cracking", s.fracture_work ? num(*s.fracture_work) + " J" : "&ndash;");
+  if (s.pushover) {
+    const auto& p = *s.pushover;
+    row("pushover: peak lateral force", num(p.peak_force / 1000) + " kN at drift " + pct(p.peak_drift));
+    row("pushover: yield drift (equivalent elasto-plastic, secant at 0.75 peak)", pct(p.yield_drift));
+    row(p.ultimate_reached ? "pushover: ultimate drift (below 0.8 peak)" : "pushover: last drift (did not fall below 0.8 peak)",
+        pct(p.ultimate_drift));
+    row("pushover: strength loss at the last drift", pct(p.strength_loss));
+    row("pushover: quasi-static up to drift (kinetic energy below 1 kJ)", pct(p.quasi_static_drift));
+  }
   o << "<tr><th>damage state by damage index</th>" << state_cell(s.state_by_index) << "</tr>";
   o << "<tr><th>damage state by drift</th>"
     << (s.state_by_drift ? state_cell(*s.state_by_drift) : std::string("<td>&ndash;</td>")) << "</tr>";

@@ -248,6 +248,29 @@ std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary
     out.push_back(skipped("hysteresis", "hysteresis", !have_shear ? why : why_top));
   }
 
+  // A pushover: the actuator's force against the cap's drift, with the push-direction envelope.
+  if (summary.pushover) {
+    const auto& po = *summary.pushover;
+    std::vector<double> f, u;
+    std::string why_po;
+    if (get("actuator_force", f, why_po) && get("actuator_displacement", u, why_po)) {
+      const std::size_t n = std::min(f.size(), u.size());
+      Curve all{{}, {}, "force", black}, env{{}, {}, "envelope", red};
+      for (std::size_t k = 0; k < n; ++k) {
+        all.x.push_back(100 * u[k] / po.height);
+        all.y.push_back(f[k] / 1000);
+      }
+      for (std::size_t k = 0; k < po.drift.size(); ++k) {
+        env.x.push_back(100 * po.drift[k]);
+        env.y.push_back(po.force[k] / 1000);
+      }
+      out.push_back(p.plot("force_drift", "pushover: actuator force vs drift (cap displacement / " + fmt("%.3g", po.height) + " m)",
+                           "drift [%]", "lateral force [kN]", {all, env}));
+    } else {
+      out.push_back(skipped("force_drift", "pushover force–drift", why_po));
+    }
+  }
+
   // Crack counts: the series when written, otherwise the /cracks table as steps.
   {
     std::vector<double> ct, cs;

@@ -104,6 +104,7 @@ RunFile::RunFile(const std::string& path) : impl_(std::make_unique<Impl>()), pat
       dbl("end_time", meta_.end_time);
       dbl("step_loop_seconds", meta_.step_loop_seconds);
       dbl("mean_interactions", meta_.mean_interactions);
+      dbl("actuator_height", meta_.actuator_height);
       if (auto v = m.attr_int("/meta", "complete")) {
         meta_.complete = *v != 0;
         meta_.has_complete = true;

@@ -21,7 +21,8 @@ struct RunMeta {
   bool complete = false;
   bool has_complete = false;
   std::vector<std::string> warnings;
-  std::vector<std::string> facts;     // /meta/facts: what the input built (reinforcement, cap)  // /meta/warnings: what the run warned of at its start
+  std::vector<std::string> facts;     // /meta/facts: what the input built (reinforcement, cap)
+  double actuator_height = 0;         // m, /meta actuator_height: where a pushover's actuator acts; 0 without one
 };
 
 // /cracks/*: one row per pore-spring that broke.

@@ -31,6 +31,13 @@ Json run_json(const RunSummary& s, bool with_schema) {
   j["residual_drift"] = number_or_null(s.residual_drift);
   j["peak_base_shear"] = number_or_null(s.peak_base_shear);
   j["fracture_work"] = number_or_null(s.fracture_work);
+  if (s.pushover) {
+    const auto& p = *s.pushover;
+    j["pushover"] = {{"height", p.height}, {"peak_force", p.peak_force}, {"peak_drift", p.peak_drift},
+                     {"yield_drift", p.yield_drift}, {"ultimate_drift", p.ultimate_drift},
+                     {"ultimate_reached", p.ultimate_reached}, {"strength_loss", p.strength_loss},
+                     {"quasi_static_drift", p.quasi_static_drift}};
+  }
   j["damage_state"] = to_string(s.state);
   j["damage_state_by_index"] = to_string(s.state_by_index);
   j["damage_state_by_drift"] = s.state_by_drift ? Json(to_string(*s.state_by_drift)) : Json(nullptr);

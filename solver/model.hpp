@@ -31,7 +31,7 @@ struct SupportMotion {
   double vx = 0.0, vz = 0.0;  // constant_velocity [m/s]
 };
 
-// Quasi-static test of a member (docs/loads.md, "Pushover"): an actuator that drives the mean
+// Quasi-static test of a member (docs/method.md, "Loads"): an actuator that drives the mean
 // horizontal displacement of one division (the cap) along a prescribed history, and a constant
 // axial force on it. The actuator is a stiff spring and dashpot between the target and the
 // division's centre of mass, K = M·(2π·f_a)², C = 2·sqrt(K·M) (critically damped), its force

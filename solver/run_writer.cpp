@@ -203,6 +203,7 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   f.attr("/meta", "threads", static_cast<int64_t>(model.settings.threads));
   f.attr("/meta", "created", iso_now());
   f.attr("/meta", "thickness", model.assembly.thickness);
+  if (sim.actuator_height() > 0.0) f.attr("/meta", "actuator_height", sim.actuator_height());
   f.attr("/meta", "end_time", model.settings.duration);
   f.attr("/meta", "complete", int64_t{0});
   f.attr("/meta", "status", std::string("running"));

@@ -120,15 +120,17 @@ void Simulation::Impl::setup() {
     if (static_cast<std::size_t>(act.division) >= a.division_names.size() || act.time.size() != act.target.size() ||
         act.time.empty() || !(act.frequency > 0.0))
       throw std::invalid_argument("actuator: a division that exists, a target history of matching times and a positive frequency");
-    double mx = 0.0;
+    double mx = 0.0, mz = 0.0;
     for (std::size_t k = 0; k < n; ++k)
       if (d.support[k] == 0 && d.division[k] == act.division) {
         actuator_discs.push_back(static_cast<int32_t>(k));
         actuator_mass += d.mass[k];
         mx += d.mass[k] * d.kin[k].x;
+        mz += d.mass[k] * d.kin[k].z;
       }
     if (actuator_discs.empty()) throw std::invalid_argument("actuator: its division has no free discs");
     actuator_x0 = mx / actuator_mass;
+    actuator_z0 = mz / actuator_mass;
     actuator_division = act.division;
   }
   // Reference discs for drift and lateral strain, chosen once from the initial geometry.
@@ -711,6 +713,8 @@ double Simulation::actuator_power() const {
   }
   return s.actuator_discs.empty() ? 0.0 : (s.actuator_fx * mvx + s.actuator_fz * mvz) / s.actuator_mass;
 }
+
+double Simulation::actuator_height() const { return impl_->actuator_z0; }
 
 double Simulation::mean_interactions() const {
   return impl_->steps > 0 ? impl_->interactions / static_cast<double>(impl_->steps + 1) : impl_->interactions;

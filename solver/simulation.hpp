@@ -83,6 +83,8 @@ class Simulation {
   void bond_normal_forces(std::vector<double>& out) const;
   // Power the actuator (Loads::actuator) and its axial force put into the structure now [W]; 0 without one.
   double actuator_power() const;
+  // Height of the actuator's division's centre of mass at t = 0 [m] (drift = displacement / it); 0 without one.
+  double actuator_height() const;
   // Element-spring force of Verlet pair q (whose i is i) now: N, compression positive, 0 when apart.
   double contact_normal_force(std::size_t q, int32_t i) const;
   // Verlet pairs whose discs overlap now (element springs acting).

@@ -62,7 +62,7 @@ struct Simulation::Impl {
   // step (computed by one thread before the pair loop, read by every thread's gather).
   std::vector<int32_t> actuator_discs;
   int32_t actuator_division = -1;
-  double actuator_mass = 0.0, actuator_x0 = 0.0;
+  double actuator_mass = 0.0, actuator_x0 = 0.0, actuator_z0 = 0.0;
   double actuator_fx = 0.0, actuator_fz = 0.0;
   void actuator_force();  // sets actuator_fx, actuator_fz from the current positions and velocities
   double actuator_target(double t) const;

@@ -1,7 +1,7 @@
-// Reinforced concrete as the scenario builds it (docs/input-format.md "Reinforcement", docs/structures.md
-// "The deck"): bars by diameter, count and grade become the rebar springs' steel, and the deck is a
+// Reinforced concrete as the scenario builds it (docs/method.md "Reinforcement" and "The deck",
+// docs/input-format.md): bars by diameter, count and grade become the rebar springs' steel, and the deck is a
 // rigid cap that the structure carries. Watched through the solver: the base's vertical reaction
-// after gravity has settled, the masses of the discs, the steel area, a bar anchored in the cap.
+// after gravity has settled, the masses of the discs, the steel area.
 #include <gtest/gtest.h>
 
 #include <cmath>

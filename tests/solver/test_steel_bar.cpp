@@ -122,6 +122,38 @@ TEST(SteelBar, YieldedBarSpringsBackElasticallyAboutItsPermanentSet) {
   EXPECT_GT(u_min, 0.0);
 }
 
+// A bar across a line of centres is a dowel: one disc held, the other moved sideways at 1 mm/s
+// (both prescribed, so neither turns). The transverse reaction is 12·E_s·I_s/L³ times the offset
+// (a fixed-ended beam of the link's length), up to the bars' plastic shear A_s·f_y/√3, where it
+// stays. Values from those definitions; the link turns by at most 0.3 mm / 20 mm, so the normal's
+// turn changes the transverse component by < 1e-4 (cos) and adds the axial force's share, which
+// is second order in that angle.
+TEST(SteelBar, DowelActsAcrossTheBarUpToItsPlasticShear) {
+  const double r = 0.01, d = 0.02, area = std::acos(-1.0) * d * d / 4.0, inertia = std::acos(-1.0) * std::pow(d, 4) / 64.0;
+  solver::Material mat = bar_only(area);
+  mat.bar_inertia = inertia;
+  mat.dashpot_ratio = 0.0;
+  solver::Model model;
+  auto& a = model.assembly;
+  a.thickness = 0.1;
+  const int div = a.division_index("rebar");
+  a.add(0.0, 0.0, r, div, a.support_index("anchor"));
+  a.add(2.0 * r, 0.0, r, div, a.support_index("push"));
+  model.materials = {mat};
+  model.loads.gravity = 0.0;
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, 0.0, 1e-3}};
+  model.settings.dt = 1e-6;
+  solver::Simulation sim(std::move(model));
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  const auto& disc = sim.discs();
+  const double kd = 12.0 * kE * inertia / std::pow(2.0 * r, 3), vy = area * kFy / std::sqrt(3.0);
+  const double offset_at_yield = vy / kd;
+  while (disc.kin[1].z < 0.5 * offset_at_yield) ASSERT_TRUE(sim.step());
+  EXPECT_NEAR(-disc.fz[1] / (kd * disc.kin[1].z), 1.0, 1e-3);
+  while (disc.kin[1].z < 2.0 * offset_at_yield) ASSERT_TRUE(sim.step());
+  EXPECT_NEAR(-disc.fz[1] / vy, 1.0, 2e-3);
+}
+
 // A bar reversed after yield unloads at E_s and yields again in compression on the kinematic
 // bound −f_y + E_h·(ε + ε_y) (Steel01's bilinear law). Values from that definition.
 TEST(SteelBar, ReversesAtItsElasticModulusAndHardensKinematically) {
