@@ -4,14 +4,14 @@ material: "C16/20"
 micro:
   density: 2400 kg/m3
   packing_fraction: 0.8216539605
-  kn_contact: 441611069.7 N/m
-  ks_contact: 147203689.9 N/m
-  kn_pore: 1766444279 N/m
-  ks_pore: 588814759.6 N/m
+  kn_contact: 431305239.4 N/m
+  ks_contact: 157872912.3 N/m
+  kn_pore: 1725220958 N/m
+  ks_pore: 631491649 N/m
   alpha: 1.5
-  beta: 1.000037325
-  cohesion: 4042.959571 N
-  softening_opening: 3.126674461e-05 m
+  beta: 1.000037891
+  cohesion: 3882.620605 N
+  softening_opening: 3.359560368e-05 m
   pore_friction: 0.5
   contact_friction: 0.5
   dashpot_ratio: 0.5
@@ -29,11 +29,11 @@ derivation:
   vs: 2228.290326 m/s
   bond_density: 3.531553132
   pore_share: 0.8
-  shear_ratio: 0.3333333333
-  stiffness_scale: 1.090610459
-  strain_limit: 3.732495795e-05
-  cohesion_ratio: 8.22672264
-  crack_factor: 0.3755540877
+  shear_ratio: 0.3660352294
+  stiffness_scale: 1.065158999
+  strain_limit: 3.789117414e-05
+  cohesion_ratio: 7.96835902
+  crack_factor: 0.3941096411
 target:
   youngs_modulus: 2.86e+10 Pa
   poisson_ratio: 0.2
@@ -42,33 +42,33 @@ target:
   strain_at_peak: 0.00187
   fracture_energy: 129.3483472 J/m2
 measured:
-  youngs_modulus: 2.86075297e+10 Pa
-  poisson_ratio: 0.3599646322
-  compressive_strength: 24240566.51 Pa
-  tensile_strength: 1878829.736 Pa
-  strain_at_peak: 0.0009258345052
-  fracture_energy: 136.4875859 J/m2
-  fracture_energy_std: 16.37766983 J/m2
-  youngs_modulus_std: 458962463.3 Pa
-  poisson_ratio_std: 0.02571254898
-  compressive_strength_std: 2165909.048 Pa
-  tensile_strength_std: 85272.7849 Pa
-  strain_at_peak_std: 6.850664987e-05
-  tensile_modulus: 2.636854092e+10 Pa
+  youngs_modulus: 2.857812123e+10 Pa
+  poisson_ratio: 0.3182929272
+  compressive_strength: 23800111.71 Pa
+  tensile_strength: 1876972.16 Pa
+  strain_at_peak: 0.0009188126007
+  fracture_energy: 130.534812 J/m2
+  fracture_energy_std: 2.7316071 J/m2
+  youngs_modulus_std: 532245894.6 Pa
+  poisson_ratio_std: 0.01327188918
+  compressive_strength_std: 1104584.09 Pa
+  tensile_strength_std: 87013.07642 Pa
+  strain_at_peak_std: 8.811175218e-05
+  tensile_modulus: 2.609425601e+10 Pa
 fit:
   algorithm: "LN_BOBYQA"
-  evaluations: 17
-  fit_evaluations: 7
-  simulations: 135
+  evaluations: 14
+  fit_evaluations: 1
+  simulations: 123
   threads: 2
-  wall_time: 331.3983549 s
-  objective: 0.0002891034556
+  wall_time: 250.4041967 s
+  objective: 0.0002877993357
   reached: yes
   strength_tolerance: 0.03
   modulus_tolerance: 0.05
-  reachable_ratio: {low: 8.039632022, high: 16.0353065}
-  rate_change_compression: 0.001435312314
-  rate_change_tension: 0.003950289383
+  reachable_ratio: {low: 8.119758466, high: 16.11798677}
+  rate_change_compression: 0.01666955196
+  rate_change_tension: 0.002339258816
   note: ""
 curves:
   - "c16.curves.csv"

@@ -4,14 +4,14 @@ material: "C30/37"
 micro:
   density: 2400 kg/m3
   packing_fraction: 0.8216539605
-  kn_contact: 499107570.5 N/m
-  ks_contact: 166369190.2 N/m
-  kn_pore: 1996430282 N/m
-  ks_pore: 665476760.7 N/m
+  kn_contact: 488895845.8 N/m
+  ks_contact: 178955067.4 N/m
+  kn_pore: 1955583383 N/m
+  ks_pore: 715820269.8 N/m
   alpha: 1.5
-  beta: 1.000064528
-  cohesion: 5095.303927 N
-  softening_opening: 2.184729113e-05 m
+  beta: 1.000066063
+  cohesion: 4803.846752 N
+  softening_opening: 2.269988979e-05 m
   pore_friction: 0.5
   contact_friction: 0.5
   dashpot_ratio: 0.5
@@ -29,11 +29,11 @@ derivation:
   vs: 2393.567769 m/s
   bond_density: 3.531553132
   pore_share: 0.8
-  shear_ratio: 0.3333333333
-  stiffness_scale: 1.068257517
-  strain_limit: 6.452804554e-05
-  cohesion_ratio: 5.306328848
-  crack_factor: 0.3759066497
+  shear_ratio: 0.3660392474
+  stiffness_scale: 1.046401003
+  strain_limit: 6.606323089e-05
+  cohesion_ratio: 4.988611956
+  crack_factor: 0.382585363
 target:
   youngs_modulus: 3.3e+10 Pa
   poisson_ratio: 0.2
@@ -42,33 +42,33 @@ target:
   strain_at_peak: 0.0022
   fracture_energy: 134.6494817 J/m2
 measured:
-  youngs_modulus: 3.301928022e+10 Pa
-  poisson_ratio: 0.2669710084
-  compressive_strength: 30427298.66 Pa
-  tensile_strength: 2888517.303 Pa
-  strain_at_peak: 0.001032961586
-  fracture_energy: 139.9831642 J/m2
-  fracture_energy_std: 18.5581064 J/m2
-  youngs_modulus_std: 591795580.1 Pa
-  poisson_ratio_std: 0.01593947537
-  compressive_strength_std: 2418568.051 Pa
-  tensile_strength_std: 180960.6771 Pa
-  strain_at_peak_std: 6.852760467e-05
-  tensile_modulus: 2.98261284e+10 Pa
+  youngs_modulus: 3.299731237e+10 Pa
+  poisson_ratio: 0.2348797369
+  compressive_strength: 29527062.97 Pa
+  tensile_strength: 2956843.094 Pa
+  strain_at_peak: 0.000994067075
+  fracture_energy: 134.4550354 J/m2
+  fracture_energy_std: 15.97817539 J/m2
+  youngs_modulus_std: 665861467 Pa
+  poisson_ratio_std: 0.003671452982
+  compressive_strength_std: 1097449.142 Pa
+  tensile_strength_std: 180656.7748 Pa
+  strain_at_peak_std: 8.491534541e-05
+  tensile_modulus: 2.959075164e+10 Pa
 fit:
   algorithm: "LN_BOBYQA"
-  evaluations: 25
-  fit_evaluations: 23
-  simulations: 174
+  evaluations: 12
+  fit_evaluations: 10
+  simulations: 102
   threads: 2
-  wall_time: 146.0543839 s
-  objective: 0.0002157593047
+  wall_time: 103.8696381 s
+  objective: 0.00062930087
   reached: yes
   strength_tolerance: 0.03
   modulus_tolerance: 0.05
-  reachable_ratio: {low: 6.598804132, high: 17.41755607}
-  rate_change_compression: 0.0008083688461
-  rate_change_tension: 0.001547526886
+  reachable_ratio: {low: 6.632544918, high: 18.34247466}
+  rate_change_compression: 0.001072494985
+  rate_change_tension: 0.002940506751
   note: ""
 curves:
   - "c30.curves.csv"

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -33,7 +34,7 @@ std::string shortened(double drift_pct) {
 
 }  // namespace
 
-// Measured at 310 kN against M_n/H = 920 kN·m / 2.832 m = 325 kN (−4.6 %; docs/validation.md has
+// Measured at 313.0 kN against M_n/H = 919 kN·m / 2.832 m = 324.6 kN (−3.6 %; docs/validation.md has
 // all four cases). The bar is 15 %. A bar that stayed elastic past f_y, or a deck left
 // out of the axial force, moves the peak far outside it; so would the rim-arm torque that held a
 // cracked pier up at 4.5× its strength (laws/relative_motion.hpp).
@@ -67,6 +68,7 @@ TEST(Pushover, PeakForceOfThePierMatchesSectionAnalysis) {
   validation::Concrete concrete;
   concrete.fc = 30.43e6;
   const validation::SectionPoint mn = validation::nominal_strength(section, concrete, validation::SteelGrade{}, base_n);
+  std::printf("peak %.1f kN to 1%% drift, M_n/H %.1f kN, N %.1f kN\n", peak / 1e3, mn.moment / height / 1e3, base_n / 1e3);
   EXPECT_NEAR(peak / (mn.moment / height), 1.0, 0.15) << "peak " << peak << " N, M_n/H " << mn.moment / height << " N";
   // The actuator (K = M(2π·50 Hz)²) keeps the cap within a millimetre of its target while the pier
   // resists ~300 kN: F/K ≈ 0.3 MN / 0.5 GN/m = 0.6 mm.
