@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "app/scenario.hpp"
+#include "mdem/input_error.hpp"
 #include "solver/simulation.hpp"
 #include "validation/section_analysis.hpp"
 
@@ -73,4 +76,38 @@ TEST(Pushover, PeakForceOfThePierMatchesSectionAnalysis) {
   // The actuator (K = M(2π·50 Hz)²) keeps the cap within a millimetre of its target while the pier
   // resists ~300 kN: F/K ≈ 0.3 MN / 0.5 GN/m = 0.6 mm.
   EXPECT_LT(worst_lag, 1.5e-3);
+}
+
+// A cyclic history (FEMA 461's shape): each amplitude `repeat` times, +a then −a, triangular at the
+// given speed, back to 0 at the end; the drift is over the height of the cap's centre of mass, the
+// height the solver reports (/meta actuator_height). And `drift` with `cycles` is a located error.
+TEST(Pushover, CyclicHistoryIsTriangularAtConstantSpeed) {
+  std::string text = shortened(1.0);
+  const std::string from = "drift: 1.000000 %";
+  text.replace(text.find(from), from.size(), "cycles: [0.1 %, 0.3 %], repeat: 2");
+  const std::string speed = "speed: 20 mm/s";
+  text.replace(text.find(speed), speed.size(), "speed: 40 mm/s");
+  app::Scenario sc = app::load_scenario_text(text, kScenario);
+  const std::vector<double> t = sc.model.loads.actuator.time, u = sc.model.loads.actuator.target;
+  solver::Simulation sim(std::move(sc.model));
+  const double h = sim.actuator_height();
+  ASSERT_GT(h, 2.5);
+  const std::vector<double> expected = {0.0, 0.0, 0.001, -0.001, 0.001, -0.001, 0.003, -0.003, 0.003, -0.003, 0.0};
+  ASSERT_EQ(u.size(), expected.size());
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    EXPECT_NEAR(u[k], expected[k] * h, 1e-12) << k;
+    if (k >= 2) EXPECT_NEAR(t[k] - t[k - 1], std::abs(u[k] - u[k - 1]) / 0.04, 1e-12) << k;
+  }
+  EXPECT_DOUBLE_EQ(t[1], 0.3);
+
+  std::string both = shortened(1.0);
+  const auto at = both.find("drift: 1.000000 %");
+  both.insert(at, "cycles: [0.1 %], ");
+  try {
+    app::load_scenario_text(both, kScenario);
+    FAIL() << "accepted drift and cycles together";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pier-pushover.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("load.pushover"), std::string::npos) << e.what();
+  }
 }
