@@ -50,12 +50,13 @@ std::vector<double> parse_list(const std::string& s) {
   return out;
 }
 
-void specimen_rows(const std::string& mix_path, const std::string& material_path, int seeds, int threads) {
+void specimen_rows(const std::string& mix_path, const std::string& material_path, int seeds, int threads,
+                   const std::vector<double>& gravel) {
   const calibrate::Mix base = app::load_mix_file(mix_path);
   const app::MaterialFile file = app::load_material_file(material_path);
   calibrate::CalibrationOptions options;
   options.threads = threads;
-  for (double f : {1.0, 0.5, 0.25}) {
+  for (double f : gravel) {
     const auto t0 = std::chrono::steady_clock::now();
     calibrate::Mix mix = base;
     mix.specimen.sizes = structures::SizeDistribution::uniform(file.min_diameter * f, file.max_diameter * f);
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
   std::string out_dir = (fs::temp_directory_path() / "mdem_bench_resolution").string();
   int seeds = 3, threads = 1;
   double duration = 8.0;
-  std::vector<double> sizes = {100, 50, 25};
+  std::vector<double> sizes = {100, 50, 25}, gravel = {1.0, 0.5, 0.25};
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto next = [&] { return k + 1 < argc ? std::string(argv[++k]) : std::string(); };
@@ -152,10 +153,11 @@ int main(int argc, char** argv) {
     else if (a == "--material") material = next();
     else if (a == "--scenario") scenario = next();
     else if (a == "--sizes") sizes = parse_list(next());
+    else if (a == "--gravel") gravel = parse_list(next());
     else if (a == "--out") out_dir = next();
     else {
       std::printf("usage: %s [--part specimen|pier|both] [--seeds N] [--threads N] [--duration S] [--mix FILE "
-                  "--material FILE] [--scenario FILE] [--sizes 100,50,25] [--out DIR]\n", argv[0]);
+                  "--material FILE] [--scenario FILE] [--sizes 100,50,25] [--gravel 1,0.5,0.25] [--out DIR]\n", argv[0]);
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
@@ -163,7 +165,7 @@ int main(int argc, char** argv) {
   std::printf("part,size_mm,discs,seeds,fc_MPa,ft_MPa,E_GPa,strain_at_peak_permil,Gf_J_m2,Gf_std,Gf_seeds,"
               "peak_base_shear_kN,peak_drift_pct,fracture_work_J,cracks,damage_state,exit,wall_s\n");
   try {
-    if (part == "specimen" || part == "both") specimen_rows(mix, material, seeds, threads);
+    if (part == "specimen" || part == "both") specimen_rows(mix, material, seeds, threads, gravel);
     if (part == "pier" || part == "both") pier_rows(scenario, sizes, duration, threads, out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
