@@ -18,6 +18,7 @@
 #include "calibrate/curves.hpp"
 #include "calibrate/journal.hpp"
 #include "mdem/input_error.hpp"
+#include "solver/threads.hpp"
 
 namespace mdem::app {
 namespace {
@@ -148,7 +149,7 @@ int calibrate_command(const CalibrateArgs& args) {
   }
   if (mix.name.empty()) mix.name = std::filesystem::path(stem_of(args.mix)).filename().string();
   calibrate::CalibrationOptions options;
-  options.threads = std::max(1, args.threads);
+  options.threads = args.threads > 0 ? args.threads : solver::usable_cores().count;
   if (isatty(fileno(stderr)))
     options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   const std::string folder = std::filesystem::path(args.output).parent_path().string();

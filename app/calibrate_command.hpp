@@ -9,7 +9,7 @@ namespace mdem::app {
 struct CalibrateArgs {
   std::string mix;      // mix.yaml
   std::string output;   // material.yaml to write (curves go beside it: <stem>.curves.csv, <stem>.curves.h5)
-  int threads = 1;      // independent virtual tests in parallel; results do not depend on it
+  int threads = 1;      // independent virtual tests in parallel; results do not depend on it; -1: the usable cores
   int seeds = 0;        // 0: as in mix.yaml
   bool strict = false;  // exit 1 when a target cannot be reached
 };

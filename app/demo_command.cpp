@@ -1,8 +1,6 @@
 // `mdem demo` (see demo_command.hpp).
 #include "app/demo_command.hpp"
 
-#include <omp.h>
-
 #include <filesystem>
 #include <iostream>
 
@@ -28,7 +26,7 @@ int demo_command(const DemoArgs& args) {
   RunArgs run;
   run.scenario = (root / "scenarios/rc-pier-elcentro.yaml").string();
   run.output = (fs::path(args.output) / "run.h5").string();
-  run.threads = args.threads > 0 ? args.threads : omp_get_num_procs();
+  run.threads = args.threads != 0 ? args.threads : -1;  // not given: auto
   run.duration = args.duration;
   std::cout << "mdem demo: " << run.scenario << " (material "
             << (root / "materials/c30.material.yaml").string()

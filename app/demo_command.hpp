@@ -6,7 +6,7 @@ namespace mdem::app {
 
 struct DemoArgs {
   std::string output = "demo-output";
-  int threads = 0;        // 0: all cores
+  int threads = 0;        // 0 or -1: auto (RunArgs::threads)
   double duration = 0.0;  // 0: the scenario's
 };
 

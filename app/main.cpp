@@ -50,8 +50,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
                       "checkpoint into OUTPUT.checkpoint every N steps (20000) or wall time (30s, 10min, 1h); off")
       ->capture_default_str();
-  run_cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any count)")
-      ->check(CLI::Range(1, 1024));
+  std::string run_threads, cal_threads, demo_threads;
+  run_cmd->add_option("--threads", run_threads,
+                      "auto (default: the usable cores, fewer while fewer run faster) or N; results are identical "
+                      "for any count");
   run_cmd->add_option("--duration", run.duration, "simulated time in seconds, instead of the scenario's")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
@@ -62,8 +64,8 @@ int main(int argc, char** argv) {
   auto* cal_cmd = app.add_subcommand("calibrate", "Fit micro-parameters to a concrete mix (writes material.yaml)");
   cal_cmd->add_option("mix", cal.mix, "mix.yaml")->required()->check(CLI::ExistingFile);
   cal_cmd->add_option("-o,--output", cal.output, "material.yaml to write")->required();
-  cal_cmd->add_option("--threads", cal.threads, "threads (independent virtual tests in parallel)")
-      ->check(CLI::Range(1, 1024));
+  cal_cmd->add_option("--threads", cal_threads,
+                      "auto (default: the usable cores) or N (independent virtual tests in parallel)");
   cal_cmd->add_option("--seeds", cal.seeds, "packing seeds (default: as in mix.yaml)")->check(CLI::Range(1, 100));
   cal_cmd->add_flag("--strict", cal.strict, "exit 1 when a target cannot be reached");
 
@@ -81,7 +83,7 @@ int main(int argc, char** argv) {
   mdem::app::DemoArgs demo;
   auto* demo_cmd = app.add_subcommand("demo", "Calibrated material + RC pier under El Centro + report, on bundled defaults");
   demo_cmd->add_option("-o,--output", demo.output, "output folder")->capture_default_str();
-  demo_cmd->add_option("--threads", demo.threads, "threads")->check(CLI::Range(1, 1024));
+  demo_cmd->add_option("--threads", demo_threads, "auto (default) or N, as for run");
   demo_cmd->add_option("--duration", demo.duration, "simulated time in seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
 
@@ -94,6 +96,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // --threads: "auto" is -1, not given 0 (run: the scenario's key, else auto).
+    if (!run_threads.empty()) run.threads = mdem::app::parse_threads(run_threads);
+    if (!demo_threads.empty()) demo.threads = mdem::app::parse_threads(demo_threads);
+    cal.threads = cal_threads.empty() ? -1 : mdem::app::parse_threads(cal_threads);
     if (*run_cmd) return mdem::app::run_command(run);
     if (*cal_cmd) return mdem::app::calibrate_command(cal);
     if (*rep_cmd) {

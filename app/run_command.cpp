@@ -14,6 +14,7 @@
 #include "app/scenario.hpp"
 #include "mdem/input_error.hpp"
 #include "solver/run.hpp"
+#include "solver/threads.hpp"
 
 namespace mdem::app {
 namespace {
@@ -31,6 +32,15 @@ extern "C" void on_signal(int sig) {
 }
 
 }  // namespace
+
+int parse_threads(const std::string& text) {
+  if (text == "auto") return -1;
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 1 || n > 1024)
+    throw InputError("--threads: expected auto or a whole number from 1 to 1024, got \"" + text + "\"");
+  return static_cast<int>(n);
+}
 
 void parse_checkpoint_every(const std::string& text, int64_t* steps, double* seconds) {
   *steps = 0;
@@ -75,7 +85,8 @@ int run_command(const RunArgs& args) {
   ScenarioOptions load;
   load.allow_uncalibrated = args.allow_uncalibrated;
   load.cache_dir = args.cache_dir;
-  load.calibration_threads = std::max(1, args.threads);
+  const solver::UsableCores cores = solver::usable_cores();
+  load.calibration_threads = args.threads > 0 ? args.threads : cores.count;
   load.note = [](const std::string& s) { std::cerr << "mdem run: " << s << "\n"; };
   Scenario sc;
   solver::ResumePoint from;
@@ -90,15 +101,18 @@ int run_command(const RunArgs& args) {
     load.allow_uncalibrated = true;
     sc = load_scenario_text(from.scenario, scenario_path.empty() ? args.resume : scenario_path, load);
     sc.model.settings.duration = from.end_time;
-    sc.model.settings.threads = args.threads > 0 ? args.threads : std::max(1, from.threads);
+    sc.model.settings.threads = std::max(0, args.threads);  // not given: auto, whatever the run used before
   } else {
     sc = load_scenario(args.scenario, load);
     scenario_path = std::filesystem::absolute(args.scenario).lexically_normal().string();
-    if (args.threads > 0) sc.model.settings.threads = args.threads;
+    if (args.threads != 0) sc.model.settings.threads = std::max(0, args.threads);
     if (args.duration > 0.0) sc.model.settings.duration = args.duration;
   }
   for (const auto& w : sc.warnings) std::cerr << "warning: " << w << "\n";
 
+  // 0 after the above: auto, the usable cores, and the governor may use fewer while running.
+  const bool auto_threads = sc.model.settings.threads == 0;
+  if (auto_threads) sc.model.settings.threads = cores.count;
   solver::Simulation sim(std::move(sc.model));
   const auto& m = sim.model();
   solver::RunOptions opt;
@@ -111,6 +125,10 @@ int run_command(const RunArgs& args) {
   if (resume) opt.resume_from = from.source;
   opt.warnings = sc.warnings;  // a resumed run keeps those its file has
   opt.facts = sc.facts;
+  if (auto_threads && cores.count > 1) {
+    opt.adapt_threads = cores.count;
+    opt.thread_change = [](const std::string& line) { std::cerr << "mdem run: " << line << "\n"; };
+  }
   for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
 
   std::cout << "mdem run: " << m.name << "\n";
@@ -123,7 +141,9 @@ int run_command(const RunArgs& args) {
   std::cout
             << "  dt = " << sim.dt() << " s (" << sim.time_step().criterion << "), "
             << static_cast<long long>(std::ceil(m.settings.duration / sim.dt() - 1e-9)) << " steps to "
-            << m.settings.duration << " s on " << m.settings.threads << " thread(s)\n"
+            << m.settings.duration << " s on " << m.settings.threads << " thread(s)"
+            << (auto_threads ? " (auto: " + cores.basis + (cores.count > 1 ? "; adapted while running)" : ")") : std::string())
+            << "\n"
             << std::flush;
 
   const bool show = progress_wanted(args.quiet);
@@ -143,6 +163,7 @@ int run_command(const RunArgs& args) {
   std::cout << "  " << out.status << " after " << out.steps << " steps; " << sim.cracks().size() << " cracks\n"
             << "  step loop " << out.step_loop_seconds << " s: " << rate / 1e6 << " M particle-steps/s, "
             << rate * sim.mean_interactions() / n / 1e6 << " M interaction-steps/s\n";
+  if (opt.adapt_threads > 1) std::cout << "  threads: " << out.thread_history << "\n";
   if (out.output_failed) {
     std::cerr << "mdem: " << out.status << "\n  " << out.written << " is incomplete and may be damaged.\n";
     if (out.resumable)

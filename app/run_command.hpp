@@ -11,7 +11,9 @@ struct RunArgs {
   std::string output = "run.h5";
   std::string resume;                      // run.h5 to continue (then scenario and output are its own)
   std::string checkpoint_every = "10min";  // steps ("20000") or wall time ("30s", "10min", "1h"), or "off"
-  int threads = 0;          // 0: as in the scenario (default 1), or as in the resumed run
+  // -1 (--threads auto): the usable cores (solver::usable_cores), adapted while running;
+  // 0 (not given): as the scenario's `threads:` key says, else auto; N: N threads throughout.
+  int threads = 0;
   double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
   bool quiet = false;
   // Run a material on a packing it was not calibrated on (adapted, with a warning kept in
@@ -22,6 +24,9 @@ struct RunArgs {
 
 // --checkpoint-every: sets one of steps / seconds (the other 0); "off" or 0 sets neither.
 // Anything else is an InputError.
+// --threads: "auto" → -1, else a whole number from 1 to 1024; anything else is an InputError.
+int parse_threads(const std::string& text);
+
 void parse_checkpoint_every(const std::string& text, int64_t* steps, double* seconds);
 
 // Returns the exit status: 0 finished, 3 interrupted (resumable), 4 unstable, 5 output failed

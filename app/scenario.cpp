@@ -772,9 +772,12 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     if (auto v = out->optional("frames_every")) sc.frames_every = v->quantity_positive(D::time);
     if (auto v = out->optional("series_every")) sc.series_every = v->quantity_positive(D::time);
   }
-  if (auto v = root.optional("threads")) {
+  // Absent or `auto`: 0, which mdem run resolves to the usable cores, adapted while running
+  // (solver/threads.hpp); a Simulation built from it directly runs on 1 thread.
+  model.settings.threads = 0;
+  if (auto v = root.optional("threads"); v && v->text() != "auto") {
     const int64_t th = v->integer();
-    if (th < 1 || th > 1024) v->fail("expected a whole number of threads from 1 to 1024");
+    if (th < 1 || th > 1024) v->fail("expected auto or a whole number of threads from 1 to 1024");
     model.settings.threads = static_cast<int>(th);
   }
   return sc;

@@ -9,7 +9,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <optional>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "mdem/input_error.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/run_writer.hpp"
+#include "solver/threads.hpp"
 
 namespace mdem::solver {
 
@@ -178,6 +181,8 @@ RunOutcome run(Simulation& sim, const RunOptions& opt) {
   const double earlier_seconds = loop.step_loop_seconds;
 
   RunOutcome out;
+  std::optional<ThreadGovernor> governor;
+  if (opt.adapt_threads > 1) governor.emplace(opt.adapt_threads, sim.threads());
   double loop_seconds = 0.0;
   const auto started = clock::now();
   auto last_report = started, last_checkpoint = started;
@@ -195,8 +200,22 @@ RunOutcome run(Simulation& sim, const RunOptions& opt) {
       if (opt.checkpoint_steps > 0) next = std::min(next, (sim.steps() / opt.checkpoint_steps + 1) * opt.checkpoint_steps);
       if (opt.stop_at_step > sim.steps()) next = std::min(next, opt.stop_at_step);
       const auto t0 = clock::now();
+      const int64_t first = sim.steps();
       while (sim.steps() < next && (stable = sim.step())) watch.after_step(sim, loop.energy);
-      loop_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+      const double stretch = std::chrono::duration<double>(clock::now() - t0).count();
+      loop_seconds += stretch;
+      if (governor) {
+        if (const auto n = governor->report(sim.steps(), sim.steps() - first, stretch)) {
+          sim.set_threads(*n);
+          if (opt.thread_change) {
+            const ThreadGovernor::Change& c = governor->changes().back();
+            char line[160];
+            std::snprintf(line, sizeof line, "threads: %d -> %d at t = %.4g s (%.3g steps/s on %d)", c.from, c.to,
+                          sim.time(), c.rate_from, c.from);
+            opt.thread_change(line);
+          }
+        }
+      }
       if (!stable) break;
       const int64_t s = sim.steps();
       if (s % series_every == 0 || s == total) {
@@ -239,6 +258,9 @@ RunOutcome run(Simulation& sim, const RunOptions& opt) {
       out.complete = true;
     }
     if (!out.complete && writer->last_frame_step() != sim.steps()) writer->write_frame(sim);  // for diagnosis
+    out.final_threads = sim.threads();
+    out.thread_history = governor ? governor->history() : std::to_string(sim.threads()) + (sim.threads() == 1 ? " thread throughout" : " threads throughout");
+    writer->meta("thread_history", out.thread_history);
     writer->finish(sim, out.status, out.complete, loop.step_loop_seconds);
     out.written = opt.output;
     out.warnings = writer->warnings();

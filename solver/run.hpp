@@ -39,6 +39,10 @@ struct RunOptions {
   // What the input built that is not in the model's arrays (the reinforcement and its ratio, ...):
   // kept in /meta/facts, listed in the report.
   std::vector<std::string> facts;
+  // > 1: a ThreadGovernor (solver/threads.hpp) may change the thread count between 1 and this
+  // while the run goes on, starting at the model's; the changes go to /meta thread_history.
+  int adapt_threads = 0;
+  std::function<void(const std::string&)> thread_change;  // told of each change, e.g. for stderr
 };
 
 struct RunOutcome {
@@ -53,6 +57,8 @@ struct RunOutcome {
   int64_t steps = 0;
   int64_t checkpoints = 0;        // periodic checkpoints written in this session
   std::vector<std::string> warnings;  // e.g. run.xdmf could not be written (run.h5 is whole)
+  std::string thread_history;     // the thread counts used and when they changed
+  int final_threads = 1;
 };
 
 RunOutcome run(Simulation& sim, const RunOptions& options);

@@ -463,6 +463,8 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   }
 }
 
+void RunWriter::meta(const std::string& key, const std::string& value) { impl_->file.attr("/meta", key, value); }
+
 const std::vector<std::string>& RunWriter::warnings() const { return impl_->warnings; }
 
 void RunWriter::abandon() noexcept {

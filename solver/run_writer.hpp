@@ -34,6 +34,8 @@ class RunWriter {
   // Meta attributes, flush, close, rename NAME.partial → NAME, write the XDMF file, and remove
   // NAME.checkpoint (NAME is now at least as far on).
   void finish(const Simulation& sim, const std::string& status, bool complete, double step_loop_seconds);
+  // A string attribute of /meta (e.g. thread_history), written now.
+  void meta(const std::string& key, const std::string& value);
   // After an output failure: closes what it can and leaves NAME.partial and NAME.checkpoint as they are.
   void abandon() noexcept;
   const std::vector<std::string>& warnings() const;  // e.g. the XDMF file could not be written

@@ -570,6 +570,13 @@ Simulation::Simulation(Model model) : impl_(std::make_unique<Impl>()) {
 
 Simulation::~Simulation() = default;
 
+void Simulation::set_threads(int threads) {
+  Impl& s = *impl_;
+  s.threads = std::max(1, threads);
+  s.shares.reset(static_cast<int64_t>(s.d.size()), s.threads);
+}
+int Simulation::threads() const { return impl_->threads; }
+
 bool Simulation::step() {
   Impl& s = *impl_;
   if (!s.instability.empty()) return false;

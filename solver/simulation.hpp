@@ -58,6 +58,10 @@ class Simulation {
 
   // One time step. Returns false once the run is unstable (see instability()); then it does nothing.
   bool step();
+  // Threads for the steps from now on (at least 1). The results do not depend on it, so a run
+  // may change it at any step (solver/threads.hpp).
+  void set_threads(int threads);
+  int threads() const;
 
   double time() const;
   int64_t steps() const;
