@@ -15,7 +15,8 @@ function(mdem_folder_tests folder)
   if(folder STREQUAL "app")
     add_dependencies(${target} mdem)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # ctest runs tests side by side: a run that takes the default `--threads auto` gets one core.
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
   add_dependencies(mdem_unit_tests ${target})
 endfunction()
 
