@@ -480,8 +480,7 @@ void read_pushover(const Node& po, const Node& load, Scenario& sc) {
   for (std::size_t k = 0; k < a.size(); ++k)
     if (a.division[k] == division) {
       const solver::Material& mat = model.materials[static_cast<std::size_t>(division)];
-      const double mk = mat.density / mat.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness +
-                        (k < model.added_mass.size() ? model.added_mass[k] : 0.0);
+      const double mk = solver::disc_mass(mat, a.radius[k], a.thickness) + (k < model.added_mass.size() ? model.added_mass[k] : 0.0);
       m += mk;
       mz += mk * a.z[k];
     }
@@ -689,7 +688,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     double own = 0.0;
     for (std::size_t k : top) {
       const solver::Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
-      own += m.density / m.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness;
+      own += solver::disc_mass(m, a.radius[k], a.thickness);
     }
     solver::Material capm = model.materials[host];
     capm.cap = true;
@@ -706,7 +705,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     double zmin = 1e300;
     for (std::size_t k : top) {
       const solver::Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
-      model.added_mass[k] = mass * (m.density / m.packing_fraction * 3.141592653589793 * a.radius[k] * a.radius[k] * a.thickness) / own;
+      model.added_mass[k] = mass * solver::disc_mass(m, a.radius[k], a.thickness) / own;
       a.division[k] = cap;
       zmin = std::min(zmin, a.z[k]);
     }

@@ -1,5 +1,6 @@
 // Micro-parameters of one division (paper §2(1), eq. 3–7), SI units.
 #pragma once
+#include <numbers>
 #include <string>
 
 namespace mdem::solver {
@@ -33,5 +34,12 @@ struct Material {
   // (pair_params.hpp), so the joint to the cap is the member's own and a bar anchors in the cap.
   bool cap = false;
 };
+
+// A disc's own mass: density ρ/φ over its volume π·r²·t, so that the discs of a packing carry the
+// medium's mass per area ρ·t. The simulation and every input that spreads a mass over discs
+// (the deck's cap, app/scenario.cpp) take it from here.
+inline double disc_mass(const Material& m, double radius, double thickness) {
+  return m.density / m.packing_fraction * std::numbers::pi * radius * radius * thickness;
+}
 
 }  // namespace mdem::solver

@@ -68,9 +68,8 @@ void Simulation::Impl::setup() {
   d.mass.resize(n); d.inv_inertia.resize(n); d.kin.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Material& m = model.materials[static_cast<std::size_t>(a.division[k])];
-    const double rho_disc = m.density / m.packing_fraction;  // keeps the mass per area ρ·t
     const double r = a.radius[k];
-    d.mass[k] = rho_disc * std::numbers::pi * r * r * t;
+    d.mass[k] = disc_mass(m, r, t);
     if (k < model.added_mass.size()) d.mass[k] += model.added_mass[k];
     const bool free = a.support[k] == 0;
     d.inv_inertia[k] = free ? 2.0 / (d.mass[k] * r * r) : 0.0;

@@ -41,7 +41,7 @@ int division(const solver::Simulation& sim, const std::string& name) {
 double own_mass(const solver::Simulation& sim, std::size_t k) {
   const solver::Material& m = sim.model().materials[sim.discs().division[k]];
   const double r = sim.discs().kin[k].radius;
-  return m.density / m.packing_fraction * std::numbers::pi * r * r * sim.model().assembly.thickness;
+  return solver::disc_mass(m, r, sim.model().assembly.thickness);
 }
 
 }  // namespace
