@@ -83,12 +83,7 @@ int main(int argc, char** argv) {
       sc.model.settings.threads = threads;
       solver::Simulation sim(std::move(sc.model));
       const auto t0 = std::chrono::steady_clock::now();
-      double height = 0.0, mass = 0.0;
-      const auto& names = sim.model().assembly.division_names;
-      const auto cap = static_cast<uint16_t>(std::find(names.begin(), names.end(), "cap") - names.begin());
-      for (std::size_t k = 0; k < sim.discs().size(); ++k)
-        if (sim.discs().division[k] == cap) { height += sim.discs().mass[k] * sim.discs().kin[k].z; mass += sim.discs().mass[k]; }
-      height /= mass;
+      const double height = sim.actuator_height();  // the cap's centre of mass, where the actuator acts
       double base_n = 0.0, peak = 0.0, peak_drift = 0.0, until = 0.0;
       bool quasi_static = true;
       const auto every = static_cast<int64_t>(std::max(1.0, 2e-3 / sim.dt()));

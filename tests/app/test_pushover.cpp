@@ -45,12 +45,7 @@ TEST(Pushover, PeakForceOfThePierMatchesSectionAnalysis) {
   app::Scenario sc = app::load_scenario_text(shortened(1.0), kScenario);
   sc.model.settings.threads = 1;
   solver::Simulation sim(std::move(sc.model));
-  const auto& names = sim.model().assembly.division_names;
-  const auto cap = static_cast<uint16_t>(std::find(names.begin(), names.end(), "cap") - names.begin());
-  double height = 0.0, mass = 0.0;
-  for (std::size_t k = 0; k < sim.discs().size(); ++k)
-    if (sim.discs().division[k] == cap) { height += sim.discs().mass[k] * sim.discs().kin[k].z; mass += sim.discs().mass[k]; }
-  height /= mass;
+  const double height = sim.actuator_height();  // the cap's centre of mass, where the actuator acts
   double base_n = 0.0, peak = 0.0, worst_lag = 0.0;
   const auto every = static_cast<int64_t>(2e-3 / sim.dt());
   while (sim.time() < sim.model().settings.duration) {
