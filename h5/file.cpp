@@ -223,6 +223,39 @@ void File::remove(const std::string& path) {
   check(H5Ldelete(id_, path.c_str(), H5P_DEFAULT), "remove " + path);
 }
 
+void File::write_row_view(const std::string& path, const std::string& source, hsize_t row) {
+  const hid_t src = checked(H5Dopen2(id_, source.c_str(), H5P_DEFAULT), "open " + source);
+  const hid_t src_space = H5Dget_space(src);
+  const hid_t type = H5Dget_type(src);
+  const int rank = H5Sget_simple_extent_ndims(src_space);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 1)), 0);
+  H5Sget_simple_extent_dims(src_space, dims.data(), nullptr);
+  hid_t view_space = -1, dcpl = -1, lcpl = -1, ds = -1;
+  herr_t st = rank >= 2 && row < dims[0] ? 0 : -1;
+  if (st >= 0) {
+    std::vector<hsize_t> start(dims.size(), 0), count(dims);
+    start[0] = row;
+    count[0] = 1;
+    st = H5Sselect_hyperslab(src_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+    view_space = H5Screate_simple(rank - 1, dims.data() + 1, nullptr);
+    dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    lcpl = H5Pcreate(H5P_LINK_CREATE);
+    // "." is this file, whatever its name becomes (NAME.partial is renamed to NAME).
+    if (st >= 0) st = H5Pset_virtual(dcpl, view_space, ".", source.c_str(), src_space);
+    if (st >= 0) st = H5Pset_create_intermediate_group(lcpl, 1);
+    if (st >= 0) ds = H5Dcreate2(id_, path.c_str(), type, view_space, lcpl, dcpl, H5P_DEFAULT);
+    if (ds < 0) st = -1;
+  }
+  if (ds >= 0) H5Dclose(ds);
+  if (lcpl >= 0) H5Pclose(lcpl);
+  if (dcpl >= 0) H5Pclose(dcpl);
+  if (view_space >= 0) H5Sclose(view_space);
+  H5Tclose(type);
+  H5Sclose(src_space);
+  H5Dclose(src);
+  check(st, "create " + path + " as row " + std::to_string(row) + " of " + source);
+}
+
 std::vector<hsize_t> File::dims(const std::string& path) const {
   if (!exists(path)) throw Error("HDF5: missing dataset " + path);
   const hid_t ds = checked(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), "open " + path);

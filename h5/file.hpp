@@ -81,6 +81,10 @@ class File {
   template <typename T>
   std::vector<T> read_block(const std::string& path, const std::vector<hsize_t>& start,
                             const std::vector<hsize_t>& count) const;
+  // A virtual dataset at `path` (groups created as needed) that shows row `row` of the dataset
+  // `source` of this file along its first axis: shape = source's without that axis, no data copied.
+  // For readers that cannot select part of a dataset themselves (XDMF's per-frame grids).
+  void write_row_view(const std::string& path, const std::string& source, hsize_t row);
   // Variable- or fixed-length strings (fixed ones lose their trailing NULs and spaces).
   std::vector<std::string> read_strings(const std::string& path) const;
   // The stored bytes of a fixed-size dataset in its own type, for byte-for-byte comparisons;

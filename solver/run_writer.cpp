@@ -56,6 +56,66 @@ const char* const kSeriesNames[] = {"time", "ground_acceleration", "ground_displ
                                     "actuator_force", "actuator_displacement"};
 constexpr std::size_t kSeriesCount = std::size(kSeriesNames);
 
+// `units` and `description` of every dataset of run.h5, in the words of docs/output.md. Units are
+// SI; "1" for what has none (counts, indices, codes, text).
+struct DatasetDoc {
+  const char* path;
+  const char* units;
+  const char* description;
+};
+constexpr DatasetDoc kDatasetDocs[] = {
+    {"/meta/warnings", "1", "what mdem run warned of at the start, word for word"},
+    {"/meta/facts", "1", "what the input built that the arrays do not say (reinforcement, deck cap, record)"},
+    {"/divisions/name", "1", "member names; /particles/division and /bonds/division index into this list"},
+    {"/supports/name", "1", "support groups; /particles/support g > 0 is /supports/name[g-1]"},
+    {"/particles/radius", "m", "disc radius"},
+    {"/particles/mass", "kg", "disc mass"},
+    {"/particles/division", "1", "division (member) of the disc: index into /divisions/name"},
+    {"/particles/support", "1", "0 free; g > 0 support group /supports/name[g-1]"},
+    {"/particles/initial_position", "m", "(x, z) of the disc at t = 0"},
+    {"/particles/index", "1", "0 .. N-1, the disc of each vertex cell of run.xdmf"},
+    {"/bonds/i", "1", "first disc of the pore-spring (i < j)"},
+    {"/bonds/j", "1", "second disc of the pore-spring (i < j)"},
+    {"/bonds/rest_length", "m", "natural length L_ij = D_ij,0 of the pore-spring (paper eq. 5)"},
+    {"/bonds/division", "1",
+     "division of the pore-spring (of disc i; interface bonds take the lower index): index into /divisions/name"},
+    {"/bonds/connectivity", "1", "(i, j) discs of each pore-spring, the polylines of run.xdmf"},
+    {"/frames/time", "s", "time of the frame"},
+    {"/frames/position", "m", "(x, z) of each disc"},
+    {"/frames/velocity", "m/s", "(vx, vz) of each disc"},
+    {"/frames/rotation", "rad", "rotation phi of each disc, counter-clockwise in the (x, z) plane"},
+    {"/frames/bond_state", "1", "state of each pore-spring: 0 intact, 1 cracked by tension, 2 cracked by shear"},
+    {"/frames/bond_normal_force", "N", "normal force of each pore-spring, positive in compression"},
+    {"/frames/contact_offset", "1",
+     "contacts of frame f are rows contact_offset[f] .. contact_offset[f+1]-1 of /frames/contact_*"},
+    {"/frames/contact_i", "1", "first disc of each contact (overlapping discs), all frames concatenated"},
+    {"/frames/contact_j", "1", "second disc of each contact (overlapping discs), all frames concatenated"},
+    {"/frames/contact_normal_force", "N", "normal force of each contact, positive in compression"},
+    {"/series/time", "s", "time of the series sample"},
+    {"/series/ground_acceleration", "m/s^2", "horizontal input acceleration (support or body)"},
+    {"/series/ground_displacement", "m", "horizontal displacement of the ground supports"},
+    {"/series/base_shear", "N", "horizontal force the structure exerts on the ground supports"},
+    {"/series/base_vertical", "N", "downward force the structure exerts on the ground supports"},
+    {"/series/top_displacement", "m", "mean horizontal displacement of the top discs relative to the ground"},
+    {"/series/kinetic_energy", "J", "kinetic energy of the free discs, translational + rotational"},
+    {"/series/strain_energy", "J", "strain energy of the pore-springs and contacts"},
+    {"/series/fracture_work", "J", "energy the pore-springs have dissipated by cracking"},
+    {"/series/cracks_tension", "1", "cumulative count of pore-springs cracked by tension"},
+    {"/series/cracks_shear", "1", "cumulative count of pore-springs cracked by shear"},
+    {"/series/platen_force", "N", "vertical force on platen_top, compression positive; 0 without platens"},
+    {"/series/platen_displacement", "m", "downward displacement of platen_top relative to platen_bottom"},
+    {"/series/lateral_strain", "1", "horizontal strain of the free discs' bounding width (lab tests)"},
+    {"/series/actuator_force", "N", "horizontal force of the pushover actuator on the cap; 0 without one"},
+    {"/series/actuator_displacement", "m", "mean horizontal displacement of the cap from its start (pushover)"},
+    {"/series/division_cracks_tension", "1", "cumulative count of pore-springs cracked by tension, per division"},
+    {"/series/division_cracks_shear", "1", "cumulative count of pore-springs cracked by shear, per division"},
+    {"/cracks/time", "s", "time the pore-spring cracked"},
+    {"/cracks/bond", "1", "the pore-spring that cracked: index into /bonds/*"},
+    {"/cracks/cause", "1", "1 tension, 2 shear"},
+    {"/cracks/x", "m", "x of the pore-spring's midpoint when it cracked"},
+    {"/cracks/z", "m", "z of the pore-spring's midpoint when it cracked"},
+};
+
 }  // namespace
 
 void copy_file(const std::string& from, const std::string& to, bool durable) {
@@ -138,6 +198,43 @@ void sync_file(const std::string& path) {
 }
 
 }  // namespace
+
+namespace {
+
+// The per-frame arrays run.xdmf shows, and their views /xdmf/<name>/<frame>.
+struct FrameArray {
+  const char* name;
+  const char* units;
+};
+constexpr FrameArray kFrameArrays[] = {
+    {"position", "m"}, {"velocity", "m/s"}, {"rotation", "rad"}, {"bond_state", "1"}, {"bond_normal_force", "N"}};
+
+std::string view_path(const char* name, std::size_t frame) {
+  return std::string("/xdmf/") + name + "/" + std::to_string(frame);
+}
+
+}  // namespace
+
+// ParaView's XDMF3 readers cannot read part of a dataset (a HyperSlab item crashes them), so each
+// frame of each array run.xdmf shows is a virtual dataset, a view of that row of /frames/<name>:
+// no data is copied. Made again at each finish (a resumed run has more frames).
+void write_frame_views(h5::File& f) {
+  f.remove("/xdmf");
+  const hsize_t frames = f.dims("/frames/time").at(0);
+  if (frames == 0) return;
+  f.group("/xdmf");
+  for (const FrameArray& a : kFrameArrays) {
+    const std::string source = std::string("/frames/") + a.name;
+    if (f.dims(source).at(1) == 0) continue;  // no pore-springs: nothing to show
+    f.group(std::string("/xdmf/") + a.name);
+    for (hsize_t fr = 0; fr < frames; ++fr) {
+      const std::string path = view_path(a.name, fr);
+      f.write_row_view(path, source, fr);
+      f.attr(path, "units", std::string(a.units));
+      f.attr(path, "description", "frame " + std::to_string(fr) + " of " + source + " (a view for run.xdmf)");
+    }
+  }
+}
 
 struct RunWriter::Impl {
   explicit Impl(const std::string& path)
@@ -223,6 +320,9 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   std::vector<double> xz(2 * w.n);
   for (std::size_t k = 0; k < w.n; ++k) { xz[2 * k] = initial[k][0]; xz[2 * k + 1] = initial[k][1]; }
   f.write("/particles/initial_position", xz, {w.n, 2});
+  std::vector<int32_t> index(w.n);
+  for (std::size_t k = 0; k < w.n; ++k) index[k] = static_cast<int32_t>(k);
+  f.write("/particles/index", index);  // run.xdmf's vertex cells: Xdmf3 readers need explicit connectivity
   const std::vector<std::array<int32_t, 2>> ends = sim.bond_ends();
   std::vector<int32_t> bond_i(w.m), bond_j(w.m), bond_division(w.m), conn(2 * w.m);
   for (std::size_t q = 0; q < w.m; ++q) {
@@ -264,6 +364,11 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   w.series_rows.resize(kSeriesCount);
   const int64_t zero = 0;
   S[f_contact_offset].append(&zero, 1);
+  for (const DatasetDoc& doc : kDatasetDocs) {
+    if (!f.exists(doc.path)) continue;  // /meta/warnings and /meta/facts are optional
+    f.attr(doc.path, "units", std::string(doc.units));
+    f.attr(doc.path, "description", std::string(doc.description));
+  }
   f.flush();
 }
 
@@ -447,6 +552,7 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   f.attr("/meta", "step_loop_seconds", step_loop_seconds);
   f.attr("/meta", "mean_interactions", sim.mean_interactions());
   f.attr("/meta", "neighbour_rebuilds", static_cast<int64_t>(sim.neighbour_rebuilds()));
+  write_frame_views(f);
   // Close every dataset before the file, then make the name final.
   w.close_sets();
   w.sets.clear();
@@ -478,31 +584,29 @@ void RunWriter::abandon() noexcept {
 void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
   std::vector<hsize_t> pos, bst;
   std::vector<double> times;
+  std::vector<std::string> divisions;
+  bool views = true;
   try {
     const h5::File f(h5_path, h5::File::Mode::read);
     if (f.exists("/frames/position")) pos = f.dims("/frames/position");
     if (f.exists("/frames/bond_state")) bst = f.dims("/frames/bond_state");
     if (!pos.empty() && pos[0] > 0) times = f.read<double>("/frames/time");
+    if (f.exists("/divisions/name")) divisions = f.read_strings("/divisions/name");
+    for (std::size_t fr = 0; fr < times.size() && views; ++fr) views = f.exists(view_path("position", fr));
   } catch (const h5::Error&) {
     throw std::runtime_error("cannot open " + h5_path + " to describe it in XDMF");
   }
+  if (!views) throw std::runtime_error(h5_path + " has no /xdmf frame views to describe in XDMF");
   const std::size_t frames = pos.empty() ? 0 : pos[0];  // the datasets' first dimension
   const std::size_t timed = std::min(frames, times.size());
   const hsize_t n = pos.size() > 1 ? pos[1] : 0;
   const hsize_t m = bst.size() > 1 ? bst[1] : 0;
   const std::string h5 = std::filesystem::path(h5_path).filename().string();
 
-  // "a b c" from numbers, XDMF's way of writing dimensions and index tuples.
-  auto list = [](std::initializer_list<hsize_t> v) {
-    std::string out;
-    for (hsize_t x : v) {
-      if (!out.empty()) out += ' ';
-      out += std::to_string(x);
-    }
-    return out;
-  };
-  auto hdf_item = [&](pugi::xml_node parent, const char* dataset, const std::string& dims, const char* number,
-                      int precision) {
+  // Every array is a whole dataset (no HyperSlab items: ParaView 5.11's XDMF3 readers crash on
+  // them, and its legacy reader cannot cache their geometry), with a unique path per frame.
+  auto hdf_item = [&](pugi::xml_node parent, const std::string& dataset, const std::string& dims,
+                      const char* number, int precision) {
     pugi::xml_node d = parent.append_child("DataItem");
     d.append_attribute("Dimensions") = dims.c_str();
     d.append_attribute("NumberType") = number;
@@ -510,19 +614,8 @@ void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
     d.append_attribute("Format") = "HDF";
     d.text() = (h5 + ":" + dataset).c_str();
   };
-  // Frame `frame` of a [F, count(, comps)] dataset: a hyperslab (start, stride, count) of it.
-  auto slab = [&](pugi::xml_node parent, std::size_t frame, const char* dataset, hsize_t count, hsize_t comps,
-                  const char* number, int precision) {
-    const bool vec = comps > 1;
-    pugi::xml_node s = parent.append_child("DataItem");
-    s.append_attribute("ItemType") = "HyperSlab";
-    s.append_attribute("Dimensions") = (vec ? list({count, comps}) : list({count})).c_str();
-    pugi::xml_node sel = s.append_child("DataItem");
-    sel.append_attribute("Dimensions") = vec ? "3 3" : "3 2";
-    sel.append_attribute("Format") = "XML";
-    sel.text() = (vec ? list({frame, 0, 0, 1, 1, 1, 1, count, comps}) : list({frame, 0, 1, 1, 1, count})).c_str();
-    hdf_item(s, dataset, vec ? list({frames, count, comps}) : list({frames, count}), number, precision);
-  };
+  const std::string dims_n = std::to_string(n), dims_n2 = std::to_string(n) + " 2";
+  const std::string dims_m = std::to_string(m), dims_m2 = std::to_string(m) + " 2";
   auto attribute = [](pugi::xml_node grid, const char* name, const char* type, const char* center) {
     pugi::xml_node a = grid.append_child("Attribute");
     a.append_attribute("Name") = name;
@@ -534,9 +627,10 @@ void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
     pugi::xml_node g = collection.append_child("Grid");
     g.append_attribute("Name") = (name + "_" + std::to_string(fr)).c_str();
     g.append_attribute("GridType") = "Uniform";
-    std::ostringstream t;  // six significant digits, as the frames' times have always been written here
-    t << times[fr];
-    g.append_child("Time").append_attribute("Value") = t.str().c_str();
+    // All 17 digits: frames 1e-7 s apart at 40 s are two time steps, not one.
+    char t[32];
+    std::snprintf(t, sizeof t, "%.17g", times[fr]);
+    g.append_child("Time").append_attribute("Value") = t;
     return g;
   };
   auto topology = [](pugi::xml_node grid, const char* type, hsize_t elements, const char* nodes) {
@@ -549,7 +643,7 @@ void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
   auto geometry = [&](pugi::xml_node grid, std::size_t fr) {
     pugi::xml_node geo = grid.append_child("Geometry");
     geo.append_attribute("GeometryType") = "XY";
-    slab(geo, fr, "/frames/position", n, 2, "Float", 8);
+    hdf_item(geo, view_path("position", fr), dims_n2, "Float", 8);
   };
   auto collection = [](pugi::xml_node domain, const char* name) {
     pugi::xml_node c = domain.append_child("Grid");
@@ -565,24 +659,33 @@ void write_xdmf(const std::string& h5_path, const std::string& xdmf_path) {
   pugi::xml_node xdmf = doc.append_child("Xdmf");
   xdmf.append_attribute("Version") = "3.0";
   pugi::xml_node domain = xdmf.append_child("Domain");
+  // The names behind the `division` numbers, as in /divisions/name: "0 wall; 1 footing".
+  std::string names;
+  for (std::size_t k = 0; k < divisions.size(); ++k)
+    names += (k ? "; " : "") + std::to_string(k) + " " + divisions[k];
+  pugi::xml_node info = domain.append_child("Information");
+  info.append_attribute("Name") = "division";
+  info.append_attribute("Value") = names.c_str();
   pugi::xml_node discs = collection(domain, "discs");
   for (std::size_t fr = 0; fr < timed; ++fr) {
     pugi::xml_node g = frame_grid(discs, "discs", fr);
-    topology(g, "Polyvertex", n, "1");
+    // One vertex cell per disc (Xdmf3 readers make no cells of a Polyvertex without connectivity).
+    hdf_item(topology(g, "Polyvertex", n, "1"), "/particles/index", dims_n, "Int", 4);
     geometry(g, fr);
-    hdf_item(attribute(g, "radius", "Scalar", "Node"), "/particles/radius", std::to_string(n), "Float", 8);
-    hdf_item(attribute(g, "division", "Scalar", "Node"), "/particles/division", std::to_string(n), "Int", 4);
-    slab(attribute(g, "velocity", "Vector", "Node"), fr, "/frames/velocity", n, 2, "Float", 8);
-    slab(attribute(g, "rotation", "Scalar", "Node"), fr, "/frames/rotation", n, 1, "Float", 8);
+    hdf_item(attribute(g, "radius", "Scalar", "Node"), "/particles/radius", dims_n, "Float", 8);
+    hdf_item(attribute(g, "division", "Scalar", "Node"), "/particles/division", dims_n, "Int", 4);
+    hdf_item(attribute(g, "velocity", "Vector", "Node"), view_path("velocity", fr), dims_n2, "Float", 8);
+    hdf_item(attribute(g, "rotation", "Scalar", "Node"), view_path("rotation", fr), dims_n, "Float", 8);
   }
   if (m > 0) {
     pugi::xml_node springs = collection(domain, "pore_springs");
     for (std::size_t fr = 0; fr < timed; ++fr) {
       pugi::xml_node g = frame_grid(springs, "pore_springs", fr);
-      hdf_item(topology(g, "Polyline", m, "2"), "/bonds/connectivity", list({m, 2}), "Int", 4);
+      hdf_item(topology(g, "Polyline", m, "2"), "/bonds/connectivity", dims_m2, "Int", 4);
       geometry(g, fr);
-      slab(attribute(g, "state", "Scalar", "Cell"), fr, "/frames/bond_state", m, 1, "UChar", 1);
-      slab(attribute(g, "normal_force", "Scalar", "Cell"), fr, "/frames/bond_normal_force", m, 1, "Float", 8);
+      hdf_item(attribute(g, "state", "Scalar", "Cell"), view_path("bond_state", fr), dims_m, "UChar", 1);
+      hdf_item(attribute(g, "normal_force", "Scalar", "Cell"), view_path("bond_normal_force", fr), dims_m, "Float", 8);
+      hdf_item(attribute(g, "division", "Scalar", "Cell"), "/bonds/division", dims_m, "Int", 4);
     }
   }
   const std::string tmp = xdmf_path + ".partial";

@@ -10,6 +10,10 @@
 #include "solver/checkpoint.hpp"
 #include "solver/simulation.hpp"
 
+namespace mdem::h5 {
+class File;
+}
+
 namespace mdem::solver {
 
 class RunWriter {
@@ -45,8 +49,12 @@ class RunWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-// The XDMF companion of a finished run.h5: discs as points (radius, velocity, division)
-// and pore-springs as lines (state), one grid per frame.
+// The views of each frame that run.xdmf reads, /xdmf/<array>/<frame> (virtual datasets over
+// /frames/<array>, docs/output.md); replaces those already there. Called by finish().
+void write_frame_views(h5::File& f);
+// The XDMF companion of a finished run.h5 (with its frame views): discs as vertex cells (radius,
+// velocity, rotation, division) and pore-springs as lines (state, normal force, division), one
+// grid per frame, times with all 17 digits, the division names in an Information element.
 void write_xdmf(const std::string& h5_path, const std::string& xdmf_path);
 
 // Copies a file; with `durable`, syncs the copy to disk before returning. A reflink (copy on
