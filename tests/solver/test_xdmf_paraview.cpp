@@ -201,6 +201,18 @@ TEST(Xdmf, FramesCloseInTimeStayDistinct) {
     f.write("/frames/bond_normal_force", std::vector<double>(frames * m, 0.0), {frames, m});
     solver::write_frame_views(f);
   }
+  {  // Each view is its frame's row, read through HDF5 like any dataset.
+    const h5::File f(path, h5::File::Mode::read);
+    const std::vector<double> xz = f.read<double>("/frames/position");
+    for (std::size_t fr = 0; fr < frames; ++fr) {
+      const std::string view = "/xdmf/position/" + std::to_string(fr);
+      EXPECT_EQ(f.dims(view), (std::vector<hsize_t>{n, 2})) << view;
+      const std::vector<double> row(xz.begin() + static_cast<std::ptrdiff_t>(fr * n * 2),
+                                    xz.begin() + static_cast<std::ptrdiff_t>((fr + 1) * n * 2));
+      EXPECT_EQ(f.read<double>(view), row) << view;
+    }
+    EXPECT_EQ(f.read<uint8_t>("/xdmf/bond_state/2"), (std::vector<uint8_t>{1, 2}));
+  }
   const std::string xdmf = fs::path(path).replace_extension(".xdmf").string();
   solver::write_xdmf(path, xdmf);
   const std::string xml = slurp(xdmf);
