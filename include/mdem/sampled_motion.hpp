@@ -2,6 +2,7 @@
 // resample, baseline-correct, integrate), the solver reads it (Loads::ground). One type,
 // header-only, so that neither library links the other.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -25,8 +26,8 @@ struct SampledMotion {
   bool empty() const { return acc.empty(); }
   double end_time() const { return acc.empty() ? 0.0 : dt * double(acc.size() - 1); }
 
-  // What the solver reads. Before t = 0 everything is 0; after the end a = 0, v and u hold
-  // their last values.
+  // What the solver reads. Before t = 0 everything is 0; the last sample, at end_time(), is
+  // acc.back(); after it a = 0, v and u hold their last values.
   double acc_at(double t) const {
     const Interval i = interval(t);
     if (!i.inside) return 0.0;
@@ -46,7 +47,8 @@ struct SampledMotion {
   // All three at once, as records/ documents them: the same values inside the record;
   // after the end disp moves on with the last velocity (0 after baseline correction).
   GroundState at(double t) const {
-    if (!acc.empty() && t >= end_time()) return {0.0, vel.back(), disp.back() + vel.back() * (t - end_time())};
+    const Interval i = interval(t);
+    if (!i.inside && !i.before) return {0.0, vel.back(), disp.back() + vel.back() * (t - end_time())};
     return {acc_at(t), vel_at(t), disp_at(t)};
   }
 
@@ -60,9 +62,15 @@ struct SampledMotion {
     Interval i;
     if (acc.empty() || dt <= 0.0 || t < 0.0) return i;
     i.before = false;
-    const auto k = static_cast<std::size_t>(t / dt);
-    if (k + 1 >= acc.size()) return i;
+    const double last = static_cast<double>(acc.size() - 1);
+    const double s = t / dt;
+    // The last sample belongs to the record (docs/records.md): t = end_time(), up to the
+    // round-off of computing it another way (1e-12 of a step), reads acc.back(), not the
+    // after-end 0. It is evaluated in the last interval, where s may reach dt.
+    if (s > last + 1e-12 * (1.0 + last)) return i;
     i.inside = true;
+    if (acc.size() == 1) return i;  // a single sample at t = 0: no interval, slope 0
+    const auto k = std::min(static_cast<std::size_t>(s), acc.size() - 2);
     i.k = k;
     i.s = t - static_cast<double>(k) * dt;
     i.slope = (acc[k + 1] - acc[k]) / dt;

@@ -102,3 +102,45 @@ TEST(SupportMotion, RejectsBadStepAndNegativeStart) {
   EXPECT_THROW(prepare_support_motion(early, 0.01, true), mdem::InputError);
   EXPECT_THROW(prepare_support_motion(acc, 1e-12, true), mdem::InputError);  // 2e10 samples
 }
+
+// The last sample belongs to the record (docs/records.md): at end_time() the solver reads it,
+// not the after-end 0 (issue 15: every record's last sample was read as 0). Just before it
+// the value is on the last interval's line; just after it the ground is at rest.
+TEST(SupportMotion, LastSampleIsReadAtTheEndTime) {
+  const TimeSeries acc{0, 0.01, {0.0, 1.0, 2.0, 3.0}, TimeSeries::AfterEnd::zero};
+  const SampledMotion m = prepare_support_motion(acc, 0.01, false);
+  ASSERT_EQ(m.acc.size(), 4u);
+  const double end = m.end_time();
+  // t = 3·0.01 computed another way than end_time() lies within round-off of it.
+  for (double t : {end, 0.01 + 0.01 + 0.01, end * (1 - 1e-15), end * (1 + 1e-15)}) {
+    EXPECT_NEAR(m.acc_at(t), 3.0, 1e-12) << t;
+    EXPECT_NEAR(m.vel_at(t), m.vel.back(), 1e-12) << t;
+    EXPECT_NEAR(m.disp_at(t), m.disp.back(), 1e-12) << t;
+    EXPECT_NEAR(m.at(t).acc, 3.0, 1e-12) << t;
+  }
+  // 1 ms before the end: a = 100 t is linear, 2.9 to round-off.
+  EXPECT_NEAR(m.acc_at(end - 0.001), 2.9, 1e-12);
+  EXPECT_NEAR(m.at(end - 0.001).acc, 2.9, 1e-12);
+  // After the end (by more than round-off): at rest.
+  EXPECT_EQ(m.acc_at(end + 1e-6), 0.0);
+  EXPECT_EQ(m.at(end + 1e-6).acc, 0.0);
+  // A single sample at t = 0 is the record there.
+  const SampledMotion one = prepare_support_motion(TimeSeries{0, 0.01, {2.5}, TimeSeries::AfterEnd::zero}, 0.01, false);
+  EXPECT_EQ(one.acc_at(0.0), 2.5);
+  EXPECT_EQ(one.acc_at(1e-6), 0.0);
+}
+
+// The same on the bundled records, whose last samples are not zero: the solver reads the
+// file's last value at the last sample time.
+TEST(SupportMotion, BundledRecordsEndOnTheirLastValue) {
+  for (const char* name : {"ElCentro1940_IELC180.AT2", "LOMAP-A02043.at2"}) {
+    const Record r = read_peer_at2(bundled(name));
+    ASSERT_NE(r.acceleration.values.back(), 0.0) << name;
+    const SampledMotion m = prepare_support_motion(r.acceleration, r.dt, false);
+    const double last_time = r.dt * double(r.npts - 1);
+    EXPECT_NEAR(m.acc_at(last_time), r.acceleration.values.back(), 1e-12) << name;
+    // A tenth of a step before: 0.9·last + 0.1·second-to-last.
+    const auto& v = r.acceleration.values;
+    EXPECT_NEAR(m.acc_at(last_time - 0.1 * r.dt), 0.9 * v[v.size() - 1] + 0.1 * v[v.size() - 2], 1e-9) << name;
+  }
+}
