@@ -16,7 +16,7 @@ using text::fail;
 constexpr int header_lines = 4;
 
 // Line 3: "ACCELERATION TIME HISTORY IN UNITS OF G[.]" → factor to m/s².
-double header_units(const std::string& path, const std::string& line3) {
+double header_units(const std::string& path, const std::string& line3, std::string* unit_written) {
   static const std::regex kind(R"(\b(VELOCITY|DISPLACEMENT)\b)", std::regex::icase);
   std::smatch m;
   if (std::regex_search(line3, m, kind))
@@ -27,6 +27,7 @@ double header_units(const std::string& path, const std::string& line3) {
     fail(path, 3, 1, "expected the PEER AT2 units line \"... IN UNITS OF G\", got " + text::quote(line3));
   std::string unit = m.str(1);
   while (!unit.empty() && (unit.back() == '.' || unit.back() == ';')) unit.pop_back();
+  *unit_written = unit;
   try {
     return acceleration_unit(unit);
   } catch (const InputError&) {
@@ -75,7 +76,8 @@ Record read_peer_at2(const std::string& path) {
   if (lines.size() < std::size_t(header_lines))
     fail(path, int(lines.size()) + 1, 1,
          "expected a 4-line PEER AT2 header, the file ends after " + std::to_string(lines.size()) + " line(s)");
-  const double to_si = header_units(path, lines[2]);
+  std::string unit;
+  const double to_si = header_units(path, lines[2], &unit);
   const NptsDt h = header_npts_dt(path, lines[3]);
   std::size_t text_bytes = 0;
   for (const auto& l : lines) text_bytes += l.size() + 1;
@@ -85,6 +87,8 @@ Record read_peer_at2(const std::string& path) {
   if (r.description.empty()) r.description = text::trim(lines[0]);
   r.npts = std::size_t(h.npts);
   r.dt = h.dt;
+  r.unit = unit;
+  r.unit_to_si = to_si;
   r.acceleration.t0 = 0;
   r.acceleration.dt = h.dt;
   r.acceleration.after_end = TimeSeries::AfterEnd::zero;
@@ -101,6 +105,7 @@ Record read_peer_at2(const std::string& path) {
         fail(path, line_no, f.column,
              "expected NPTS = " + std::to_string(r.npts) + " values (header line 4), found more");
       v.push_back(*x * to_si);
+      if (!r.first_data_line) r.first_data_line = line_no;
       last_data_line = line_no;
     }
   }

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 
 // GCC 12 reports a false -Wrestrict inside input_location()'s `":" + std::to_string()`
 // once inlined here (GCC bug 105651); the code is correct.
@@ -27,10 +29,30 @@ std::vector<std::string> read_lines(const std::string& path) {
     throw InputError(input_location(path, 0, 0, "") + "cannot open the record file (" +
                      (err ? std::strerror(err) : "unreadable") + ")");
   }
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(input_location(path, 0, 0, "") + "cannot read the record file");
+  std::string_view rest = bytes;
+  // A UTF-8 byte order mark (Windows editors, Excel's "CSV UTF-8") is not part of the first
+  // line: left there it hides the first number, and a data row would pass for a header.
+  if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);
+  if (rest.starts_with("\xFF\xFE") || rest.starts_with("\xFE\xFF"))
+    throw InputError(input_location(path, 1, 1, "") +
+                     "expected a text file in ASCII or UTF-8, got UTF-16 (its byte order mark); save it as UTF-8");
+  // Line ends as agencies write them: LF, CR LF, CR CR LF (a CR LF file passed once more
+  // through a text-mode copy) and a lone CR (old Mac): any run of CRs before an LF is one end.
   std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
+  std::size_t i = 0;
+  const std::size_t n = rest.size();
+  while (i < n) {
+    const std::size_t e = rest.find_first_of("\r\n", i);
+    if (e == std::string_view::npos) {
+      lines.emplace_back(rest.substr(i));
+      break;
+    }
+    lines.emplace_back(rest.substr(i, e - i));
+    std::size_t j = e;
+    while (j < n && rest[j] == '\r') ++j;
+    i = j < n && rest[j] == '\n' ? j + 1 : e + 1;  // CRs then LF: one end; a CR alone: one end
   }
   return lines;
 }

@@ -12,7 +12,8 @@ struct Field {
   int column = 0;  // 1-based byte column of the field's first character
 };
 
-// Whole file as lines without their '\n' or '\r\n'; InputError if it cannot be read.
+// Whole file as lines without their line ends (LF, CR LF, CR CR LF or a lone CR) and without
+// a leading UTF-8 byte order mark; InputError if it cannot be read or is UTF-16.
 std::vector<std::string> read_lines(const std::string& path);
 
 // Fields separated by runs of spaces, tabs, commas or semicolons.
