@@ -13,6 +13,7 @@
 #include "app/mix_file.hpp"
 #include "app/yaml_reader.hpp"
 #include "mdem/constants.hpp"
+#include "records/checks.hpp"
 #include "records/records.hpp"
 #include "structures/templates.hpp"
 
@@ -399,12 +400,36 @@ solver::Material read_material(MaterialSource& src, double thickness, double mea
   return m;
 }
 
-records::TimeSeries read_ground_motion(const Node& g, std::string* description, std::string* direction) {
+// What the record is, as read and as applied (docs/records.md, "What mdem run says it read").
+std::string record_fact(const records::TimeSeries& read, const records::TimeSeries& applied, std::size_t npts,
+                        const std::string& name) {
+  auto peak = [](const records::TimeSeries& ts, double* when) {
+    double p = 0.0;
+    for (std::size_t k = 0; k < ts.values.size(); ++k)
+      if (std::abs(ts.values[k]) > p) p = std::abs(ts.values[k]), *when = ts.t0 + ts.dt * double(k);
+    return p;
+  };
+  double t_read = 0.0, t_applied = 0.0;
+  const double pga_read = peak(read, &t_read), pga_applied = peak(applied, &t_applied);
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "record %s as read: NPTS %zu, DT %.6g s, duration %.6g s from t = %.6g s, PGA %.5g g (%.5g m/s2) at %.6g s; "
+                "as applied: PGA %.5g g (%.5g m/s2)",
+                name.c_str(), npts, read.dt, read.end_time() - read.t0, read.t0, pga_read / standard_gravity,
+                pga_read, t_read, pga_applied / standard_gravity, pga_applied);
+  return line;
+}
+
+// fact: for a record, what was read and applied (record_fact), else left empty.
+records::TimeSeries read_ground_motion(const Node& g, std::string* description, std::string* direction,
+                                       std::string* fact) {
   g.allow_only({"apply", "kind", "direction", "amplitude", "period", "cycles", "duration", "ramp_cycles", "shape",
-                "start", "file", "format", "unit", "dt", "scale", "scale_to_pga", "baseline"});
+                "start", "file", "format", "unit", "dt", "column", "resample", "scale", "scale_to_pga", "baseline"});
   const std::string kind = g["kind"].choice({"sine", "impulse", "record"});
   *direction = g.has("direction") ? g["direction"].choice({"x", "z"}) : "x";
-  records::TimeSeries ts;
+  records::TimeSeries ts, read;
+  std::size_t npts = 0;
+  std::string record_name;
   std::ostringstream what;
   if (kind == "sine") {
     records::SineSpec spec;
@@ -446,19 +471,64 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
         g["unit"].fail(e.what());
       }
     };
-    if (format == "at2") rec = records::read_peer_at2(path);
-    else if (format == "csv") rec = records::read_two_column(path, unit());
-    else rec = records::read_single_column(path, g["dt"].quantity_positive(D::time), unit());
+    const std::string name = std::filesystem::path(path).filename().string();
+    if (format != "csv")
+      for (const char* key : {"column", "resample"})
+        if (g.has(key))
+          g[key].fail("expected only for a csv record (time and acceleration columns), got a" +
+                      std::string(format == "at2" ? "n AT2 record, evenly sampled with one component" : " single-column record"));
+    if (format == "at2") {
+      rec = records::read_peer_at2(path);
+      // An AT2 file states its unit and step; a key that says otherwise is a mistake, not an override.
+      if (g.has("unit") && std::abs(unit() - rec.unit_to_si) > 1e-12 * rec.unit_to_si)
+        g["unit"].fail("expected the unit the AT2 header states (" + rec.unit + ", " + name +
+                       " line 3), got \"" + g["unit"].text() + "\"; leave `unit` out for an AT2 file");
+      if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-9 * rec.dt)
+        d->fail("expected the DT the AT2 header states (" + records::format_number(rec.dt) + " s, " + name +
+                " line 4), got \"" + d->text() + "\"; leave `dt` out for an AT2 file");
+    } else if (format == "csv") {
+      records::TextRecordOptions o;
+      if (auto c = g.optional("column")) {
+        const std::string text = c->text();
+        if (!text.empty() && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+          const int64_t k = c->integer();
+          if (k < 2 || k > 1000) c->fail("expected a column number from 2 (column 1 is time), got " + c->text());
+          o.column.number = static_cast<int>(k);
+        } else {
+          o.column.name = c->text();
+        }
+      }
+      if (auto v = g.optional("resample")) o.resample_dt = v->quantity_positive(D::time);
+      rec = records::read_time_columns(path, unit(), o);
+      if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-6 * rec.dt)
+        d->fail("expected the step of the file's time column (" + records::format_number(rec.dt) + " s" +
+                (o.resample_dt > 0 ? ", after `resample`" : "") + "), got \"" + d->text() +
+                "\"; leave `dt` out for a csv record, or use `resample` to change the step");
+    } else {
+      rec = records::read_single_column(path, g["dt"].quantity_positive(D::time), unit());
+    }
+    // The solver's clock starts at t = 0; a record that starts before it would lose its head.
+    if (rec.acceleration.t0 < 0)
+      f.fail("expected a record starting at t >= 0, got a first time of " + records::format_number(rec.acceleration.t0) +
+             " s (" + name + " line " + std::to_string(rec.first_data_line) + "); shift its time column");
     ts = rec.acceleration;
-    what << std::filesystem::path(path).filename().string();
+    what << name;
     if (!rec.description.empty()) what << " (" << rec.description << ")";
+    read = rec.acceleration;
+    npts = rec.npts;
+    record_name = name;
   }
-  if (auto v = g.optional("scale")) ts = records::scaled(ts, v->number());
+  if (auto v = g.optional("scale")) {
+    ts = records::scaled(ts, v->number());
+    if (!std::isfinite(records::peak_abs(ts)))
+      v->fail("expected a factor that keeps the motion finite, got " + v->text());
+  }
   if (auto v = g.optional("scale_to_pga")) {
     ts = records::scaled_to_pga(ts, v->quantity_positive(D::acceleration));
     what << ", scaled to PGA " << v->text();
   }
   *description = what.str();
+  if (kind == "record") *fact = record_fact(read, ts, npts, record_name);
   return ts;
 }
 
@@ -741,12 +811,24 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   if (auto g = load.optional("ground_motion")) {
     const std::string apply = (*g)["apply"].choice({"support", "body"});
     std::string direction;
-    const records::TimeSeries ts = read_ground_motion(*g, &sc.record, &direction);
+    std::string fact;
+    const records::TimeSeries ts = read_ground_motion(*g, &sc.record, &direction, &fact);
+    if (!fact.empty()) {
+      sc.facts.push_back(fact);  // printed by mdem run, kept in /meta/facts and in the report's notes
+      if (options.note) options.note(fact);
+    }
     // Sampled finely enough for linear interpolation at the solver's Δt; baseline-corrected
     // for support motion so the ground does not drift away.
     const double sample_dt = std::min(ts.dt, 1e-3);
     const bool baseline = g->has("baseline") ? (*g)["baseline"].boolean() : (*g)["kind"].text() == "record";
-    SampledMotion motion = records::prepare_support_motion(ts, sample_dt, baseline);
+    SampledMotion motion;
+    try {
+      motion = records::prepare_support_motion(ts, sample_dt, baseline);
+    } catch (const InputError& e) {  // too few samples to correct, too many to hold: at the record's key
+      const std::string why = e.what();
+      (g->has("file") ? (*g)["file"] : *g)
+          .fail(why + (why.starts_with("baseline:") ? "; or leave the motion uncorrected with `baseline: no`" : ""));
+    }
     loads.ground.apply = apply == "support" ? solver::MotionApply::support : solver::MotionApply::body;
     (direction == "x" ? loads.ground.x : loads.ground.z) = std::move(motion);
     if (apply == "support" && std::find(model.assembly.support_names.begin(), model.assembly.support_names.end(),
