@@ -132,6 +132,13 @@ void samples_asked(const YAML::Node& g, double& generated, double& prepared) {
     // Bundled records are ≤ 10^4 rows; an explicit dt stretches a single-column file.
     dt = std::abs(quantity(child(g, "dt"), Dimension::time).value_or(0.01));
     length = 1e5 * dt;
+    // `resample` makes up to 100× the rows (the reader refuses more); the seeds' files span
+    // at most 100 s.
+    if (const auto r = quantity(child(g, "resample"), Dimension::time); r && *r > 0) {
+      dt = *r;
+      length = 100;
+      generated = std::min(1e6, length / dt);
+    }
   }
   if (dt > 0) prepared = (std::abs(start) + length) / std::min(dt, 1e-3);
 }

@@ -1,6 +1,7 @@
 // libFuzzer harness for the text record readers (records/readers.hpp): two columns, with the
-// uneven-step policy both ways, and one column at a fixed dt. The same bytes feed all three,
-// since a single-column file is a two-column file with one field less.
+// uneven-step policy both ways; several columns, one chosen by number or by header name, and
+// resampled to a given step; one column at a fixed dt. The same bytes feed them all, since a
+// single-column file is a two-column file with one field less.
 #include "fuzz_common.hpp"
 #include "mdem/constants.hpp"
 #include "records/readers.hpp"
@@ -14,6 +15,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                       [&] { (void)read_two_column(path, g, UnevenStep::reject); });
   mdem::fuzz::expect_input_error_only("read_two_column(resample)",
                                       [&] { (void)read_two_column(path, g, UnevenStep::resample); });
+  TextRecordOptions by_number;
+  by_number.column.number = 3;
+  mdem::fuzz::expect_input_error_only("read_time_columns(column 3)",
+                                      [&] { (void)read_time_columns(path, g, by_number); });
+  TextRecordOptions by_name;
+  by_name.column.name = "EW";
+  by_name.resample_dt = 0.005;
+  mdem::fuzz::expect_input_error_only("read_time_columns(EW, resample 5 ms)",
+                                      [&] { (void)read_time_columns(path, g, by_name); });
   mdem::fuzz::expect_input_error_only("read_single_column", [&] { (void)read_single_column(path, 0.01, g); });
   return 0;
 }
