@@ -808,15 +808,14 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     if (!found) p->fail("this structure has no platens (use template: specimen or block with support: platens)");
     sc.record = "platen at " + (*p)["velocity"].text() + " (constant-rate deformation)";
   }
+  std::string record_fact;  // what the record is, as read and as applied (read_ground_motion)
   if (auto g = load.optional("ground_motion")) {
     const std::string apply = (*g)["apply"].choice({"support", "body"});
     std::string direction;
     std::string fact;
     const records::TimeSeries ts = read_ground_motion(*g, &sc.record, &direction, &fact);
-    if (!fact.empty()) {
-      sc.facts.push_back(fact);  // printed by mdem run, kept in /meta/facts and in the report's notes
-      if (options.note) options.note(fact);
-    }
+    if (!fact.empty()) sc.facts.push_back(fact);  // printed by mdem run, kept in /meta/facts and in the report's notes
+    record_fact = fact;
     // Sampled finely enough for linear interpolation at the solver's Δt; baseline-corrected
     // for support motion so the ground does not drift away.
     const double sample_dt = std::min(ts.dt, 1e-3);
@@ -859,6 +858,8 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     if (th < 1 || th > 1024) v->fail("expected a whole number of threads from 1 to 1024");
     model.settings.threads = static_cast<int>(th);
   }
+  // Said once the whole file is read: bad input further down stays a single line.
+  if (!record_fact.empty() && options.note) options.note(record_fact);
   return sc;
 }
 

@@ -3,10 +3,13 @@
 // AT2 header, a record that starts before t = 0, and the line mdem run says about what it read.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 #include "app/scenario.hpp"
 #include "h5/file.hpp"
@@ -145,6 +148,19 @@ TEST(RecordKeys, EarlyStartAndTooShortRecordsAreLocated) {
   EXPECT_NE(e.find("load.ground_motion.file: baseline: expected at least 4 samples"), std::string::npos) << e;
   EXPECT_NE(e.find("`baseline: no`"), std::string::npos) << e;
   EXPECT_EQ(error_of(scenario("file: " + three + ", unit: g, baseline: no")), "");
+  // Through mdem run: exit status 2, one line (the record's fact is said only once the whole
+  // file is read), and no output.
+  for (const std::string& rec : {early, three}) {
+    const std::string yaml = write(dir, "s.yaml", scenario("file: " + rec + ", unit: g"));
+    const std::string h5 = (dir / "bad.h5").string();
+    const std::string cmd = std::string(MDEM_BINARY) + " run " + yaml + " -o " + h5 + " --quiet > /dev/null 2> " +
+                            (dir / "err.txt").string();
+    const int status = std::system(cmd.c_str());
+    const std::string err = read_file((dir / "err.txt").string());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(std::filesystem::exists(h5));
+  }
   const std::string one = write(dir, "one_row.csv", "0 0\n");
   e = error_of(scenario("file: " + one + ", unit: g"));
   EXPECT_NE(e.find("one_row.csv:1: expected at least 2 data rows"), std::string::npos) << e;
