@@ -13,7 +13,6 @@
 #include "app/mix_file.hpp"
 #include "app/yaml_reader.hpp"
 #include "mdem/constants.hpp"
-#include "records/checks.hpp"
 #include "records/records.hpp"
 #include "structures/templates.hpp"
 
@@ -400,6 +399,13 @@ solver::Material read_material(MaterialSource& src, double thickness, double mea
   return m;
 }
 
+// %.10g: enough digits to show why a value was refused, none of round-off's.
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 // What the record is, as read and as applied (docs/records.md, "What mdem run says it read").
 std::string record_fact(const records::TimeSeries& read, const records::TimeSeries& applied, std::size_t npts,
                         const std::string& name) {
@@ -484,7 +490,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
         g["unit"].fail("expected the unit the AT2 header states (" + rec.unit + ", " + name +
                        " line 3), got \"" + g["unit"].text() + "\"; leave `unit` out for an AT2 file");
       if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-9 * rec.dt)
-        d->fail("expected the DT the AT2 header states (" + records::format_number(rec.dt) + " s, " + name +
+        d->fail("expected the DT the AT2 header states (" + shortest(rec.dt) + " s, " + name +
                 " line 4), got \"" + d->text() + "\"; leave `dt` out for an AT2 file");
     } else if (format == "csv") {
       records::TextRecordOptions o;
@@ -501,7 +507,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
       if (auto v = g.optional("resample")) o.resample_dt = v->quantity_positive(D::time);
       rec = records::read_time_columns(path, unit(), o);
       if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-6 * rec.dt)
-        d->fail("expected the step of the file's time column (" + records::format_number(rec.dt) + " s" +
+        d->fail("expected the step of the file's time column (" + shortest(rec.dt) + " s" +
                 (o.resample_dt > 0 ? ", after `resample`" : "") + "), got \"" + d->text() +
                 "\"; leave `dt` out for a csv record, or use `resample` to change the step");
     } else {
@@ -509,7 +515,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
     }
     // The solver's clock starts at t = 0; a record that starts before it would lose its head.
     if (rec.acceleration.t0 < 0)
-      f.fail("expected a record starting at t >= 0, got a first time of " + records::format_number(rec.acceleration.t0) +
+      f.fail("expected a record starting at t >= 0, got a first time of " + shortest(rec.acceleration.t0) +
              " s (" + name + " line " + std::to_string(rec.first_data_line) + "); shift its time column");
     ts = rec.acceleration;
     what << name;
