@@ -41,7 +41,7 @@ test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	$(BUILD)/mdem demo -o demo-output
+	$(BUILD)/mdem demo -o demo-output --force
 
 bench: build
 	$(BUILD)/bench/mdem_bench_throughput --cases lattice:10000,lattice:100000,wall,specimen --threads 1,2

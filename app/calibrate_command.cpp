@@ -1,6 +1,7 @@
 // `mdem calibrate`: mix.yaml → material.yaml + virtual test curves (see calibrate_command.hpp).
 #include "app/calibrate_command.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -10,9 +11,11 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "app/material_file.hpp"
 #include "app/mix_file.hpp"
+#include "app/output_path.hpp"
 #include "app/yaml_reader.hpp"
 #include "calibrate/calibrate.hpp"
 #include "calibrate/curves.hpp"
@@ -123,24 +126,60 @@ std::vector<std::string> write_calibration(const calibrate::Calibration& c, cons
                                            const std::string& material_path) {
   const std::string stem = stem_of(material_path);
   const std::string csv = stem + ".curves.csv", h5 = stem + ".curves.h5";
+  // The paths were checked before the calibration: what fails now is the disk.
   try {
     calibrate::write_curves_csv(csv, c);
     calibrate::write_curves_h5(h5, c);
+    CalibrationRecord run;
+    run.threads = options.threads;
+    run.strength_tolerance = options.strength_tolerance;
+    run.modulus_tolerance = options.modulus_tolerance;
+    const MaterialFile file = material_file_from(
+        c, run,
+        {std::filesystem::path(csv).filename().string(), std::filesystem::path(h5).filename().string()});
+    write_material_file(material_path, file);
   } catch (const std::runtime_error& e) {
-    throw InputError(e.what());
+    throw OutputFailed(e.what());
   }
-  CalibrationRecord run;
-  run.threads = options.threads;
-  run.strength_tolerance = options.strength_tolerance;
-  run.modulus_tolerance = options.modulus_tolerance;
-  const MaterialFile file = material_file_from(
-      c, run,
-      {std::filesystem::path(csv).filename().string(), std::filesystem::path(h5).filename().string()});
-  write_material_file(material_path, file);
   return {material_path, csv, h5};
 }
 
+namespace {
+
+// Every file `mdem calibrate -o OUTPUT` writes, checked before the mix is even read: a refusal
+// after an hour of virtual tests would waste the hour.
+void check_calibration_outputs(const CalibrateArgs& args) {
+  const std::string stem = stem_of(args.output);
+  check_output("-o", args.output, OutputKind::material, {args.mix}, args.force);
+  check_output("-o", stem + ".curves.csv", OutputKind::curves_csv, {args.mix}, args.force);
+  check_output("-o", stem + ".curves.h5", OutputKind::curves_h5, {args.mix}, args.force);
+  // The journal of an interrupted calibration is resumed, never refused; but not a device.
+  struct stat st {};
+  const std::string journal = stem + ".journal";
+  if (::stat(journal.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw InputError("-o " + args.output + ": its journal " + journal + " is not a regular file; not touching it");
+}
+
+}  // namespace
+
+namespace {
+
+// Disk full (or an I/O error) while journalling or writing: exit 5, as `mdem run`. The journal
+// keeps every test finished before, so the same command continues once there is room.
+int output_failed(const std::string& what, const CalibrateArgs& args) {
+  std::cerr << "mdem calibrate: output failed: " << what << "\n  Free some space (or fix the disk), then run the "
+            << "same command again: the finished virtual tests in " << stem_of(args.output)
+            << ".journal are recalled.\n";
+  return 5;
+}
+
+}  // namespace
+
 int calibrate_command(const CalibrateArgs& args) {
+  check_calibration_outputs(args);
+  // Two calibrations to one -o would share (and corrupt) one journal.
+  const OutputLock lock(stem_of(args.output) + ".lock", args.output, "calibrate");
+  check_calibration_outputs(args);  // the other one may have finished just before the lock
   calibrate::Mix mix = load_mix_file(args.mix);
   if (args.seeds > 0) {
     mix.seeds.clear();
@@ -151,14 +190,20 @@ int calibrate_command(const CalibrateArgs& args) {
   options.threads = std::max(1, args.threads);
   if (isatty(fileno(stderr)))
     options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-  const std::string folder = std::filesystem::path(args.output).parent_path().string();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError("-o " + args.output + ": the folder " + folder + " does not exist");
-
   // NAME.journal: removed once the calibration is written.
   const std::string journal_path = stem_of(args.output) + ".journal";
-  const calibrate::Calibration c = calibrate_journalled(mix, args.mix, options, journal_path);
-  const std::vector<std::string> written = write_calibration(c, options, args.output);
+  calibrate::Calibration c;
+  std::vector<std::string> written;
+  try {
+    c = calibrate_journalled(mix, args.mix, options, journal_path);
+    written = write_calibration(c, options, args.output);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::system_error& e) {  // the journal (LabJournal::record)
+    return output_failed(e.what(), args);
+  } catch (const OutputFailed& e) {
+    return output_failed(e.what(), args);
+  }
   std::error_code ignored;
   std::filesystem::remove(journal_path, ignored);
   summary(std::cout, c, options.threads, written);

@@ -12,11 +12,14 @@ struct CalibrateArgs {
   int threads = 1;      // independent virtual tests in parallel; results do not depend on it
   int seeds = 0;        // 0: as in mix.yaml
   bool strict = false;  // exit 1 when a target cannot be reached
+  bool force = false;   // replace an earlier calibration at OUTPUT (never another kind of file)
 };
 
 // Runs the calibration; progress on stderr (only when it is a terminal), a summary on stdout.
 // Returns the exit status: 0 when the targets are met (or when they are not and !strict),
-// 1 when a target is not reachable and strict. Bad input throws mdem::InputError (exit 2).
+// 1 when a target is not reachable and strict, 5 when the journal or a result cannot be written
+// (disk full; the same command then resumes). Bad input, and an output path that is refused
+// before any work (output_path.hpp), throw mdem::InputError (exit 2).
 int calibrate_command(const CalibrateArgs& args);
 
 // The steps of `mdem calibrate` that `mdem run` shares for a mix.yaml material (material_cache.hpp).

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/output_path.hpp"
 #include "app/run_command.hpp"
 #include "reports/report.hpp"
 
@@ -23,13 +24,16 @@ std::string bundled_dir() {
 
 int demo_command(const DemoArgs& args) {
   namespace fs = std::filesystem;
-  fs::create_directories(args.output);
   const fs::path root = bundled_dir();
+  // Checked before the folder is made: an earlier demo is replaced only with --force.
+  check_output("-o", args.output, OutputKind::demo_folder, {}, args.force);
+  fs::create_directories(args.output);
   RunArgs run;
   run.scenario = (root / "scenarios/rc-pier-elcentro.yaml").string();
   run.output = (fs::path(args.output) / "run.h5").string();
   run.threads = args.threads > 0 ? args.threads : omp_get_num_procs();
   run.duration = args.duration;
+  run.force = args.force;
   std::cout << "mdem demo: " << run.scenario << " (material "
             << (root / "materials/c30.material.yaml").string()
             << ", calibrated on the pier's random packing by `mdem calibrate materials/c30.mix.yaml`)\n";

@@ -8,6 +8,7 @@ struct DemoArgs {
   std::string output = "demo-output";
   int threads = 0;        // 0: all cores
   double duration = 0.0;  // 0: the scenario's
+  bool force = false;     // replace an earlier demo's run.h5, run.xdmf and report/
 };
 
 int demo_command(const DemoArgs& args);

@@ -1,11 +1,14 @@
 // mdem command line: run, calibrate, report, demo. Bad input: one line on stderr, exit status 2.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "app/calibrate_command.hpp"
 #include "app/demo_command.hpp"
+#include "app/output_path.hpp"
 #include "app/run_command.hpp"
 #include "mdem/input_error.hpp"
 #include "reports/calibration_report.hpp"
@@ -19,14 +22,31 @@ std::vector<double> parse_times(const std::string& list) {
   for (std::string item; std::getline(ss, item, ',');) {
     try {
       std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      const double t = std::stod(item, &used);
+      // "nan" and "inf" parse as numbers: a figure captioned "t = nan s" is no stage.
+      if (used != item.size() || !std::isfinite(t) || t < 0.0) throw std::invalid_argument(item);
+      out.push_back(t);
     } catch (const std::exception&) {
-      throw mdem::InputError("--stages: expected times in seconds separated by commas, got \"" + item + "\"");
+      throw mdem::InputError("--stages: expected times in seconds (finite, ≥ 0) separated by commas, got \"" + item +
+                             "\"");
     }
   }
   return out;
 }
+
+// --duration: CLI11's PositiveNumber lets "nan" through (nan <= 0 is false), and a run then
+// kept the scenario's duration without a word.
+const CLI::Validator kDuration(
+    [](std::string& text) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v) && v > 0.0) return "";
+      } catch (const std::exception&) {
+      }
+      return "expected a finite duration > 0 in seconds, got \"" + text + "\"";
+    },
+    "SECONDS");
 
 }  // namespace
 
@@ -53,7 +73,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any count)")
       ->check(CLI::Range(1, 1024));
   run_cmd->add_option("--duration", run.duration, "simulated time in seconds, instead of the scenario's")
-      ->check(CLI::PositiveNumber);
+      ->check(kDuration);
+  run_cmd->add_flag("--force", run.force, "replace an existing run at OUTPUT (never a file of another kind)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--allow-uncalibrated", run.allow_uncalibrated,
                     "run a material on a packing it was not calibrated on (adapted; the warning is kept in run.h5)");
@@ -66,24 +87,27 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   cal_cmd->add_option("--seeds", cal.seeds, "packing seeds (default: as in mix.yaml)")->check(CLI::Range(1, 100));
   cal_cmd->add_flag("--strict", cal.strict, "exit 1 when a target cannot be reached");
+  cal_cmd->add_flag("--force", cal.force, "replace an existing calibration at OUTPUT (never a file of another kind)");
 
   std::vector<std::string> report_inputs;
   std::string report_out = "report";
   std::string stages;
-  bool no_pdf = false, no_animation = false;
+  bool no_pdf = false, no_animation = false, report_force = false;
   auto* rep_cmd = app.add_subcommand("report", "Damage report (HTML, figures, summary.json) from one or more run.h5");
   rep_cmd->add_option("runs", report_inputs, "run.h5 files (several: side by side)")->required();
   rep_cmd->add_option("-o,--output", report_out, "output folder")->capture_default_str();
   rep_cmd->add_option("--stages", stages, "stage times in seconds, e.g. 0.1,0.2,0.5 (default: automatic)");
   rep_cmd->add_flag("--no-pdf", no_pdf, "skip report.pdf");
   rep_cmd->add_flag("--no-animation", no_animation, "skip the crack animation");
+  rep_cmd->add_flag("--force", report_force, "replace an existing report in the output folder");
 
   mdem::app::DemoArgs demo;
   auto* demo_cmd = app.add_subcommand("demo", "Calibrated material + RC pier under El Centro + report, on bundled defaults");
   demo_cmd->add_option("-o,--output", demo.output, "output folder")->capture_default_str();
   demo_cmd->add_option("--threads", demo.threads, "threads")->check(CLI::Range(1, 1024));
   demo_cmd->add_option("--duration", demo.duration, "simulated time in seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kDuration);
+  demo_cmd->add_flag("--force", demo.force, "replace an earlier demo in the output folder");
 
   try {
     app.parse(argc, argv);
@@ -99,6 +123,7 @@ int main(int argc, char** argv) {
     if (*rep_cmd) {
       mdem::reports::ReportOptions opt;
       opt.stage_times = parse_times(stages);
+      mdem::app::check_output("-o", report_out, mdem::app::OutputKind::report_folder, report_inputs, report_force);
       opt.pdf = !no_pdf;
       opt.animation = !no_animation;
       if (report_inputs.size() == 1 && mdem::reports::is_calibration_file(report_inputs[0]))

@@ -14,6 +14,7 @@
 
 #include "app/calibrate_command.hpp"
 #include "app/mix_file.hpp"
+#include "app/output_path.hpp"
 #include "mdem/hash.hpp"
 #include "mdem/input_error.hpp"
 #include "mdem/physics_version.hpp"
@@ -169,7 +170,11 @@ CachedMaterial cached_mix_material(const std::string& mix_path, const structures
     options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   const std::string journal = (partial / "calibration.journal").string();
   const calibrate::Calibration c = calibrate_journalled(at, mix_path, options, journal);
-  write_calibration(c, options, (partial / "material.yaml").string());
+  try {
+    write_calibration(c, options, (partial / "material.yaml").string());
+  } catch (const OutputFailed& e) {
+    throw InputError(entry.string() + ": cannot write the cache entry (" + e.what() + ")");
+  }
   {
     std::ofstream r(partial / "request.txt");
     r << "mix: " << fs::absolute(mix_path).lexically_normal().string() << "\npacking: " << describe(member)

@@ -113,7 +113,8 @@ solver::Material read_micro(const Node& micro, bool all_required) {
   auto strength = [&](const char* key) -> std::optional<Node> {
     return all_required ? std::optional<Node>(micro[key]) : micro.optional(key);
   };
-  mat.density = micro["density"].quantity_positive(D::density);
+  // The disc density ρ/φ: a little above the material's, within the range of mix.yaml.
+  mat.density = micro["density"].quantity_between(D::density, 100.0, 3e4 / 0.5, "kg/m3", 1.0);
   if (auto v = micro.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
   mat.kn_contact = micro["kn_contact"].quantity_non_negative(D::stiffness);
   mat.ks_contact = micro["ks_contact"].quantity_non_negative(D::stiffness);

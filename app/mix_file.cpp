@@ -86,8 +86,10 @@ calibrate::Mix read_mix(const Node& root) {
                    "yield_strength", "strain_at_peak", "fracture_energy", "gravel", "specimen", "seeds", "plane", "model", "priority"});
   calibrate::Mix mix;
   mix.name = root.has("mix") ? root["mix"].text() : "";
-  mix.youngs_modulus = root["youngs_modulus"].quantity_positive(D::pressure);
-  mix.density = root["density"].quantity_positive(D::density);
+  // Physical ranges (docs/input-format.md, "mix.yaml"): from soft mortars and masonry to steel,
+  // with room on both sides; beyond them is a slip of a unit or an exponent.
+  mix.youngs_modulus = root["youngs_modulus"].quantity_between(D::pressure, 1e7, 1e12, "GPa", 1e9);
+  mix.density = root["density"].quantity_between(D::density, 100.0, 3e4, "kg/m3", 1.0);
   if (auto v = root.optional("plane"))
     mix.plane = v->choice({"plane_stress", "plane_strain"}) == "plane_strain" ? calibrate::PlaneMode::plane_strain
                                                                               : calibrate::PlaneMode::plane_stress;
@@ -160,6 +162,10 @@ calibrate::Mix read_mix(const Node& root) {
       for (const Node& k : s->items()) {
         const int64_t v = k.integer();
         if (v < 0) k.fail("expected a seed ≥ 0, got " + k.text());
+        // Each seed is one packing and one group in NAME.curves.h5: the same seed twice
+        // would average a packing with itself and collide in the file after the whole fit.
+        for (const uint64_t earlier : mix.seeds)
+          if (earlier == static_cast<uint64_t>(v)) k.fail("expected seeds that differ, got " + k.text() + " twice");
         mix.seeds.push_back(static_cast<uint64_t>(v));
       }
       if (mix.seeds.empty()) s->fail("expected at least one seed");

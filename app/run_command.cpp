@@ -3,13 +3,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
+#include "app/output_path.hpp"
 #include "app/progress.hpp"
 #include "app/scenario.hpp"
 #include "mdem/input_error.hpp"
@@ -50,8 +54,16 @@ void parse_checkpoint_every(const std::string& text, int64_t* steps, double* sec
   std::string unit = text.substr(used);
   while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
   if (!std::isfinite(value) || value < 0.0) throw bad();
+  // A checkpoint copies the whole state: more often than kMinCheckpointSteps steps or
+  // kMinCheckpointSeconds of wall time, the run would do little else (0 is "off").
+  const auto too_often = [&]() {
+    return InputError("--checkpoint-every: expected at least " + std::to_string(kMinCheckpointSteps) + " steps or " +
+                      std::to_string(static_cast<int>(kMinCheckpointSeconds)) +
+                      " s (a checkpoint copies the whole state), or off; got \"" + text + "\"");
+  };
   if (unit.empty() || unit == "steps" || unit == "step") {
     if (value != std::floor(value) || value > 1e15) throw bad();
+    if (value > 0.0 && value < static_cast<double>(kMinCheckpointSteps)) throw too_often();
     *steps = static_cast<int64_t>(value);
     return;
   }
@@ -60,7 +72,39 @@ void parse_checkpoint_every(const std::string& text, int64_t* steps, double* sec
   else if (unit == "min") scale = 60.0;
   else if (unit == "h") scale = 3600.0;
   else throw bad();
+  if (value > 0.0 && value * scale < kMinCheckpointSeconds) throw too_often();
   *seconds = value * scale;
+}
+
+static void check_counts(const Scenario& sc, const solver::Simulation& sim, bool duration_from_cli,
+                  std::vector<std::string>* warnings) {
+  const double dt = sim.dt(), duration = sim.model().settings.duration;
+  const double steps = duration / dt;
+  if (!std::isfinite(dt) || dt <= 0.0) throw InputError("mdem run: the time step is not a positive number (" +
+                                                        std::to_string(dt) + " s); check the materials' stiffness and density");
+  char buf[320];
+  if (!std::isfinite(steps) || steps > kMaxSteps) {
+    // The key to blame: a Δt given in the file, else the duration (the CLI's or the file's).
+    std::snprintf(buf, sizeof buf,
+                  "expected at most %.0e steps, got %.3g s / dt %.3g s (%s) = %.3g steps; shorten the duration%s",
+                  kMaxSteps, duration, dt, sim.time_step().criterion.c_str(), steps,
+                  sc.dt_at.empty() ? ", or check the materials' density and stiffness (they set dt)" : ", or raise dt");
+    if (duration_from_cli) throw InputError(std::string("--duration: ") + buf);
+    throw InputError((sc.dt_at.empty() ? sc.duration_at : sc.dt_at) + buf);
+  }
+  const double every = std::max(1.0, std::round(std::min(sc.frames_every, duration) / dt));
+  const double frames = steps / every;
+  const std::string frames_at = sc.frames_every_at.empty() ? "output.frames_every (default): " : sc.frames_every_at;
+  if (frames > kMaxFrames) {
+    std::snprintf(buf, sizeof buf, "expected at most %.0e frames in a run, got %.3g (one every %.0f steps of %.3g s); "
+                  "write frames less often", kMaxFrames, frames, every, dt);
+    throw InputError(frames_at + buf);
+  }
+  if (sc.frames_every < dt) {
+    std::snprintf(buf, sizeof buf, "%.3g s is shorter than dt = %.3g s: a frame is written every step (%.3g frames)",
+                  sc.frames_every, dt, frames);
+    warnings->push_back(frames_at + buf);
+  }
 }
 
 int run_command(const RunArgs& args) {
@@ -72,6 +116,21 @@ int run_command(const RunArgs& args) {
   if (resume && args.duration > 0.0)
     throw InputError("--duration: a resumed run keeps the end time it started with");
 
+  // The output first, before the scenario is read (it may calibrate a mix for minutes). The
+  // lock keeps a second run off this output until this one ends; it is checked again once held,
+  // since a run that ended just before may have left its result.
+  const std::string output = resume ? args.resume : args.output;
+  const std::string companion = std::filesystem::path(output).replace_extension(".xdmf").string();
+  const std::vector<std::string> inputs = resume ? std::vector<std::string>{} : std::vector<std::string>{args.scenario};
+  const auto check_paths = [&]() {
+    if (resume) return;  // the run's own file, replaced by design
+    check_output("-o", output, OutputKind::run, inputs, args.force);
+    check_output("-o", companion, OutputKind::xdmf, inputs, args.force);
+  };
+  check_paths();
+  const OutputLock lock(output + ".lock", output, "run");
+  check_paths();
+
   ScenarioOptions load;
   load.allow_uncalibrated = args.allow_uncalibrated;
   load.cache_dir = args.cache_dir;
@@ -80,7 +139,6 @@ int run_command(const RunArgs& args) {
   Scenario sc;
   solver::ResumePoint from;
   std::string scenario_path;
-  const std::string output = resume ? args.resume : args.output;
   if (resume) {
     from = solver::find_resume_point(args.resume);
     for (const auto& note : from.notes) std::cerr << "note: " << note << "\n";
@@ -101,10 +159,15 @@ int run_command(const RunArgs& args) {
 
   solver::Simulation sim(std::move(sc.model));
   const auto& m = sim.model();
+  std::vector<std::string> count_warnings;
+  check_counts(sc, sim, !resume && args.duration > 0.0, &count_warnings);
+  for (const auto& w : count_warnings) std::cerr << "warning: " << w << "\n";
   solver::RunOptions opt;
   opt.output = output;
-  opt.frames_every = sc.frames_every;
-  opt.series_every = sc.series_every;
+  // A cadence longer than the run means the same as the run's length (frames at start and end
+  // only), and keeps steps-per-frame within integers.
+  opt.frames_every = std::min(sc.frames_every, m.settings.duration);
+  opt.series_every = std::min(sc.series_every, m.settings.duration);
   opt.checkpoint_steps = checkpoint_steps;
   opt.checkpoint_seconds = checkpoint_seconds;
   opt.scenario_path = scenario_path;

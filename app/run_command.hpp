@@ -14,11 +14,21 @@ struct RunArgs {
   int threads = 0;          // 0: as in the scenario (default 1), or as in the resumed run
   double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
   bool quiet = false;
+  bool force = false;       // replace an earlier run at OUTPUT (never another kind of file)
   // Run a material on a packing it was not calibrated on (adapted, with a warning kept in
   // /meta/warnings) instead of stopping with an input error.
   bool allow_uncalibrated = false;
   std::string cache_dir;    // calibrations of mix.yaml materials; empty: default_cache_dir()
 };
+
+// Limits of a run, refused as input errors (docs/robustness.md, "Limits"): a run longer than
+// kMaxSteps steps or with more than kMaxFrames frames is a typo in a duration, a time step, a
+// density or a frame cadence far more often than a wish; a cadence shorter than Δt is a warning
+// (a frame every step). Checkpoints: at least every kMinCheckpointSteps steps / seconds apart.
+inline constexpr double kMaxSteps = 1e10;
+inline constexpr double kMaxFrames = 1e5;
+inline constexpr int64_t kMinCheckpointSteps = 100;
+inline constexpr double kMinCheckpointSeconds = 1.0;
 
 // --checkpoint-every: sets one of steps / seconds (the other 0); "off" or 0 sets neither.
 // Anything else is an InputError.

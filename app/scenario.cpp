@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "app/material_cache.hpp"
 #include "app/material_file.hpp"
 #include "app/mix_file.hpp"
@@ -57,6 +59,10 @@ struct MaterialSource {
     }
     if (!f) return;  // inline micro-parameters, read once the thickness is known
     path = f->resolve_path(f->text());
+    // At the scenario's key: "file not found" at the missing file's own name says not who asked.
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+      f->fail("material file not found: " + path + " (paths are relative to this file's folder)");
     const Node root = Node::load_file(path);
     if (root.is_map() && !root.has("micro") && root.has("youngs_modulus")) {
       kind = Kind::mix;
@@ -298,7 +304,12 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
         if (c < 1 || c > 50) v->fail("expected a whole number of bars from 1 to 50");
         spec.rebars.count = static_cast<int>(c);
       }
-      if (auto v = r->optional("cover")) spec.rebars.cover = v->quantity_positive(D::length);
+      if (auto v = r->optional("cover")) {
+        spec.rebars.cover = v->quantity_positive(D::length);
+        // Here, at the key and in metres: structures/ knows neither the file nor the unit written.
+        if (spec.rebars.cover >= 0.5 * spec.width)
+          v->fail(fmt::format("expected less than half the width ({:g} m), got {}", 0.5 * spec.width, v->text()));
+      }
       if (auto v = r->optional("diameter")) spec.rebars.diameter = v->quantity_positive(D::length);
       if (auto v = r->optional("anchored")) spec.rebars.anchored = v->boolean();
     }
@@ -318,8 +329,12 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
   // block: the benchmark lattice (nx × nz equal discs) on ground rows or between platens.
   s.allow_only({"template", "nx", "nz", "diameter", "thickness", "support"});
   const int64_t nx = s["nx"].integer(), nz = s["nz"].integer();
-  if (nx < 1) s["nx"].fail("expected a positive whole number");
-  if (nz < 1) s["nz"].fail("expected a positive whole number");
+  // At most 10^7 discs (docs/performance.md: far beyond what runs in a day), checked before
+  // the lattice is allocated.
+  if (nx < 1 || nx > 10'000'000) s["nx"].fail("expected a whole number from 1 to 10000000, got " + s["nx"].text());
+  if (nz < 1 || nz > 10'000'000) s["nz"].fail("expected a whole number from 1 to 10000000, got " + s["nz"].text());
+  if (nx * nz > 10'000'000)
+    s["nz"].fail("expected at most 10000000 discs in the block, got " + std::to_string(nx) + " x " + std::to_string(nz));
   const double d = s["diameter"].quantity_positive(D::length);
   structures::BlockSupport support = structures::BlockSupport::ground;
   if (auto v = s.optional("support")) {
@@ -409,10 +424,22 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   if (kind == "sine") {
     records::SineSpec spec;
     spec.amplitude = g["amplitude"].quantity(D::acceleration);
-    spec.period = g["period"].quantity_positive(D::time);
-    if (auto v = g.optional("cycles")) spec.cycles = v->positive();
-    else if (auto v2 = g.optional("duration")) spec.duration = v2->quantity_positive(D::time);
-    else g.fail("missing required key `cycles` (or `duration`)");
+    // The sine is sampled 400 times a period: a period below 0.1 ms (10 kHz, far above any
+    // ground motion) falls under any time step and shakes nothing, and more than 10^8 samples
+    // is a slip of an exponent, refused before the count is cast (docs/input-format.md).
+    spec.period = g["period"].quantity_between(D::time, 1e-4, 1e4, "s", 1.0);
+    constexpr double kMaxSamples = 1e8;
+    if (auto v = g.optional("cycles")) {
+      spec.cycles = v->positive();
+      if (spec.cycles * 400.0 > kMaxSamples) v->fail(fmt::format("expected at most {:g} cycles, got {}", kMaxSamples / 400.0, v->text()));
+    } else if (auto v2 = g.optional("duration")) {
+      spec.duration = v2->quantity_positive(D::time);
+      if (spec.duration / spec.period * 400.0 > kMaxSamples)
+        v2->fail(fmt::format("expected at most {:g} periods ({:g} s), got {}", kMaxSamples / 400.0,
+                             kMaxSamples / 400.0 * spec.period, v2->text()));
+    } else {
+      g.fail("missing required key `cycles` (or `duration`)");
+    }
     if (auto v = g.optional("ramp_cycles")) spec.ramp_cycles = v->non_negative();
     spec.dt = spec.period / 400.0;
     ts = records::make_sine(spec);
@@ -634,6 +661,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
 
   const Node dur = root["duration"];
   model.settings.duration = dur.quantity_positive(D::time);
+  sc.duration_at = input_location(dur.file(), dur.line(), dur.column(), dur.path());
 
   // Loads.
   solver::Loads& loads = model.loads;
@@ -760,7 +788,10 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     ts->allow_only({"safety", "factor", "dt"});
     if (auto v = ts->optional("safety")) model.settings.dt_safety = v->range(0.0, 1.0, true, false);
     if (auto v = ts->optional("factor")) model.settings.dt_factor = v->positive();
-    if (auto v = ts->optional("dt")) model.settings.dt = v->quantity_positive(D::time);
+    if (auto v = ts->optional("dt")) {
+      model.settings.dt = v->quantity_positive(D::time);
+      sc.dt_at = input_location(v->file(), v->line(), v->column(), v->path());
+    }
   }
   if (auto dm = root.optional("damping")) {
     dm->allow_only({"ratio", "frequency"});
@@ -769,7 +800,10 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   }
   if (auto out = root.optional("output")) {
     out->allow_only({"frames_every", "series_every"});
-    if (auto v = out->optional("frames_every")) sc.frames_every = v->quantity_positive(D::time);
+    if (auto v = out->optional("frames_every")) {
+      sc.frames_every = v->quantity_positive(D::time);
+      sc.frames_every_at = input_location(v->file(), v->line(), v->column(), v->path());
+    }
     if (auto v = out->optional("series_every")) sc.series_every = v->quantity_positive(D::time);
   }
   if (auto v = root.optional("threads")) {

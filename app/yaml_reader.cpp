@@ -109,9 +109,16 @@ Node Node::load_string(const std::string& text, const std::string& name) {
   const int line = one_based(root.Mark().line), column = one_based(root.Mark().column);
   Node top(root, source, "", line ? line : 1, line ? column : 1);
 
-  // Checked once here so that lookups may take the first match; the depth limit stops alias cycles.
-  const auto check = [](const auto& self, const Node& n, int depth) -> void {
+  // Checked once here so that lookups may take the first match; the depth limit stops alias cycles,
+  // the node budget alias bombs (`b: [*a, *a, ...]` nine levels deep is 10^9 nodes to walk, each
+  // alias expanded again): no real input comes near kMaxNodes.
+  constexpr std::size_t kMaxNodes = 1'000'000;
+  std::size_t visited = 0;
+  const auto check = [&visited](const auto& self, const Node& n, int depth) -> void {
     if (depth > 100) n.fail("nested too deeply");
+    if (++visited > kMaxNodes)
+      n.fail("the file expands to more than " + std::to_string(kMaxNodes) +
+             " YAML values (aliases of aliases, an alias bomb?); expected a plain input");
     if (n.is_sequence()) {
       for (const Node& item : n.items()) self(self, item, depth + 1);
       return;
@@ -320,6 +327,14 @@ double Node::quantity_positive(Dimension d) const {
 double Node::quantity_non_negative(Dimension d) const {
   const double v = quantity(d);
   if (!(v >= 0)) fail("expected " + qualified("a non-negative", d) + ", got " + describe());
+  return v;
+}
+
+double Node::quantity_between(Dimension d, double lo, double hi, const char* unit, double scale) const {
+  const double v = quantity(d);
+  if (!(v >= lo && v <= hi))
+    fail(fmt::format("expected {} from {:g} to {:g} {}, got {}", qualified("a", d), lo / scale, hi / scale, unit,
+                     describe()));
   return v;
 }
 

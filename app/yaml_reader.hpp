@@ -54,6 +54,11 @@ class Node {
   double quantity(Dimension d) const;  // "25 mm" → 0.025 (SI), via parse_quantity
   double quantity_positive(Dimension d) const;
   double quantity_non_negative(Dimension d) const;
+  // A quantity within [lo, hi] (SI): the physical range of a material property, so that a slip
+  // of the exponent (1e300 GPa) stops here, at its key, and not deep in a virtual test. The
+  // message gives the range in `unit` (SI value / scale): "expected a pressure from 0.01 to
+  // 1000 GPa, got "1e300 GPa"".
+  double quantity_between(Dimension d, double lo, double hi, const char* unit, double scale) const;
   int64_t integer() const;  // whole number, "3" (not "3.0")
   bool boolean() const;     // yes/no, true/false, on/off (any case)
   // One of the listed words, returned as written: "expected one of triangular, random, got "trangular"".

@@ -4,8 +4,10 @@
 // machine, deleted once the calibration finishes).
 #include "calibrate/journal.hpp"
 
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
 #include <type_traits>
 #include <vector>
 
@@ -184,7 +186,8 @@ void LabJournal::record(uint64_t key, const LabResult& result) {
   const bool ok = std::fwrite(&size, 8, 1, file_) == 1 && std::fwrite(&key, 8, 1, file_) == 1 &&
                   std::fwrite(w.out.data(), 1, w.out.size(), file_) == w.out.size() &&
                   std::fwrite(&sum, 8, 1, file_) == 1 && std::fflush(file_) == 0;
-  if (!ok) throw std::runtime_error(path_ + ": cannot write the calibration journal (disk full?)");
+  // A system_error, so that `mdem calibrate` tells a full disk (exit 5) from bad input.
+  if (!ok) throw std::system_error(errno, std::generic_category(), path_ + ": cannot write the calibration journal");
 }
 
 LabResult run_or_recall(LabJournal* journal, const LabSpecimen& specimen, const solver::Material& material,

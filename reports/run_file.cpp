@@ -136,6 +136,10 @@ RunFile::RunFile(const std::string& path) : impl_(std::make_unique<Impl>()), pat
   division_ = im.read_all<int32_t>("/particles/division");
   expect_shape("/particles/initial_position", {N, 2});
   initial_position_ = im.read_all<double>("/particles/initial_position");
+  for (std::size_t k = 0; k < initial_position_.size(); ++k)
+    if (!std::isfinite(initial_position_[k]))
+      im.fail("/particles/initial_position holds " + std::to_string(initial_position_[k]) + " for disc " +
+              std::to_string(k / 2) + "; the run is not valid");
   if (im.exists("/particles/mass")) {
     expect_shape("/particles/mass", {N});
     mass_ = im.read_all<double>("/particles/mass");
@@ -212,7 +216,16 @@ RunFile::RunFile(RunFile&&) noexcept = default;
 RunFile& RunFile::operator=(RunFile&&) noexcept = default;
 
 std::vector<double> RunFile::frame_position(std::size_t f) const {
-  return impl_->read_block<double>("/frames/position", {f, 0, 0}, {1, particle_count(), 2});
+  std::vector<double> x = impl_->read_block<double>("/frames/position", {f, 0, 0}, {1, particle_count(), 2});
+  // A NaN position passes every comparison a damage measure makes ("no crack opened, no drift"):
+  // a run whose discs are not anywhere is refused, not reported as undamaged.
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (!std::isfinite(x[k]))
+      impl_->fail("/frames/position: frame " + std::to_string(f) + " (t = " +
+                  (f < frame_time_.size() ? std::to_string(frame_time_[f]) : std::string("?")) + " s) holds " +
+                  std::to_string(x[k]) + " for disc " + std::to_string(k / 2) +
+                  "; the run is not valid (mdem report does not assess it)");
+  return x;
 }
 
 std::vector<uint8_t> RunFile::frame_bond_state(std::size_t f) const {

@@ -1,0 +1,443 @@
+// Nothing wrong passes as a result (issue 15): output paths checked before any work, locks that
+// keep two processes off one output, numbers checked at their key. The mdem binary is run on
+// small generated inputs in the test's scratch folder; each refusal must exit 2 with one located
+// line naming the key or path, leave no output behind and leave existing files byte-identical.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+#include "app/yaml_reader.hpp"
+#include "h5/file.hpp"
+#include "mdem/input_error.hpp"
+#include "scratch_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = fs::path(MDEM_TEST_DATA).parent_path().parent_path();
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A checksum of the file's bytes and its kind (so a device replaced by a file shows too).
+std::string fingerprint(const fs::path& p) {
+  struct stat st {};
+  if (::lstat(p.c_str(), &st) != 0) return "missing";
+  if (!S_ISREG(st.st_mode)) return "mode " + std::to_string(st.st_mode & S_IFMT);
+  const std::string bytes = read_text(p);
+  return "file " + std::to_string(bytes.size()) + " " + std::to_string(std::hash<std::string>{}(bytes));
+}
+
+struct Cli {
+  int status = -1;
+  std::string err, out;
+};
+
+// Runs `mdem ARGS` in `dir` (the shell's cwd), stdout and stderr into files of the scratch folder.
+Cli run_mdem(const mdem::test::ScratchDir& dir, const std::string& args) {
+  const std::string cmd = "cd " + dir.path().string() + " && " + std::string(MDEM_BINARY) + " " + args + " > " +
+                          (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string() + " < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Cli c;
+  c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  c.err = read_text(dir / "stderr.txt");
+  c.out = read_text(dir / "stdout.txt");
+  fs::remove(dir / "stderr.txt");
+  fs::remove(dir / "stdout.txt");
+  return c;
+}
+
+// tests/data/block-inline.yaml: 240 discs between platens, 0.4 ms in well under a second.
+std::string block() { return read_text(fs::path(MDEM_TEST_DATA) / "block-inline.yaml"); }
+
+const std::string kTinyMix =
+    "mix: tiny\n"
+    "youngs_modulus: 30 GPa\n"
+    "poisson_ratio: 0.2\n"
+    "density: 2400 kg/m3\n"
+    "compressive_strength: 30 MPa\n"
+    "tensile_strength: 3 MPa\n"
+    "gravel: {packing: triangular, diameter: 10 mm}\n"
+    "specimen: {width: 50 mm, height: 80 mm, thickness: 100 mm}\n"
+    "seeds: [1]\n";
+
+// Every file in the folder, so that "nothing left behind" means nothing, lock files included.
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + " ";
+  return s;
+}
+
+// One refusal: the command, the status, what the one line must contain (each piece).
+struct Case {
+  const char* name;
+  std::string input_name, input_text;  // written into the scratch folder first ("" for none)
+  std::string args;
+  std::vector<std::string> says;
+  int status = 2;
+};
+
+void expect_refusal(const mdem::test::ScratchDir& dir, const Case& c) {
+  if (!c.input_name.empty()) std::ofstream(dir / c.input_name) << c.input_text;
+  const std::vector<std::string> before = listing(dir.path());
+  const Cli r = run_mdem(dir, c.args);
+  EXPECT_EQ(r.status, c.status) << c.name << ": mdem " << c.args << "\n" << r.err;
+  // One line: the message, and nothing printed before it (no run started).
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << "\n" << r.err;
+  for (const std::string& piece : c.says) EXPECT_NE(r.err.find(piece), std::string::npos) << c.name << ": " << r.err;
+  EXPECT_EQ(joined(listing(dir.path())), joined(before)) << c.name << ": files appeared or went";
+}
+
+}  // namespace
+
+// The numbers of issue 15, each refused at its key with a location, before a file is written.
+TEST(CheckedNumbers, AbsurdValuesAreRefusedAtTheirKeyAndWriteNothing) {
+  const mdem::test::ScratchDir dir;
+  const std::string b = block();
+  const std::vector<Case> cases = {
+      {"duration 1e300 s", "a.yaml", replaced(b, "duration: 0.4 ms", "duration: 1e300 s"), "run a.yaml -q -o a.h5",
+       {"a.yaml:27:11: duration: expected at most 1e+10 steps"}},
+      {"--duration 1e13", "b.yaml", b, "run b.yaml -q -o b.h5 --duration 1e13", {"--duration: expected at most"}},
+      {"--duration nan", "c.yaml", b, "run c.yaml -q -o c.h5 --duration nan", {"--duration", "nan"}},
+      {"--duration inf", "c.yaml", b, "run c.yaml -q -o c.h5 --duration inf", {"--duration", "inf"}},
+      {"time_step.dt 1e-300 s", "d.yaml", b + "time_step: {dt: 1e-300 s}\n", "run d.yaml -q -o d.h5",
+       {"d.yaml:29:17: time_step.dt: expected at most 1e+10 steps"}},
+      {"density 1e-300 kg/m3", "e.yaml", replaced(b, "density: 2400 kg/m3", "density: 1e-300 kg/m3"),
+       "run e.yaml -q -o e.h5", {"e.yaml:13:14: materials.concrete.density: expected a density from 100 to"}},
+      {"--checkpoint-every 1", "f.yaml", b, "run f.yaml -q -o f.h5 --checkpoint-every 1",
+       {"--checkpoint-every: expected at least 100 steps"}},
+      {"--checkpoint-every 0.1s", "f.yaml", b, "run f.yaml -q -o f.h5 --checkpoint-every 0.1s",
+       {"--checkpoint-every: expected at least"}},
+      {"frames_every: a frame a step for 1e13 s", "g.yaml",
+       replaced(replaced(b, "duration: 0.4 ms", "duration: 1 s"), "frames_every: 0.1 ms", "frames_every: 1e-12 s"),
+       "run g.yaml -q -o g.h5", {"g.yaml:28:24: output.frames_every: expected at most 1e+05 frames"}},
+      {"youngs_modulus 1e300 GPa in a mix", "h.mix.yaml", replaced(kTinyMix, "30 GPa", "1e300 GPa"),
+       "calibrate h.mix.yaml -o h.material.yaml", {"h.mix.yaml:2:17: youngs_modulus: expected a pressure from"}},
+      {"seeds [1, 1]", "i.mix.yaml", replaced(kTinyMix, "seeds: [1]", "seeds: [1, 1]"),
+       "calibrate i.mix.yaml -o i.material.yaml", {"i.mix.yaml:9:12: seeds[1]: expected seeds that differ"}},
+      {"a missing material file", "j.yaml",
+       replaced(b, "  concrete:\n    density: 2400 kg/m3", "  concrete: nowhere.material.yaml\n  default:\n    density: 2400 kg/m3"),
+       "run j.yaml -q -o j.h5", {"j.yaml:", "nowhere.material.yaml"}},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
+}
+
+// A frame cadence below Δt is allowed (a frame every step) but said, at its key.
+TEST(CheckedNumbers, FramesEveryBelowTheTimeStepIsAWarning) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "s.yaml") << replaced(block(), "frames_every: 0.1 ms", "frames_every: 1e-12 s");
+  const Cli r = run_mdem(dir, "run s.yaml -q -o s.h5");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: s.yaml:28:24: output.frames_every: 1e-12 s is shorter than dt"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(dir / "s.h5"));
+}
+
+TEST(CheckedNumbers, StagesNanIsRefused) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "s.yaml") << block();
+  ASSERT_EQ(run_mdem(dir, "run s.yaml -q -o s.h5").status, 0);
+  for (const char* bad : {"nan", "0.1,inf", "-1"}) {
+    const Cli r = run_mdem(dir, std::string("report s.h5 -o rep --no-pdf --no-animation --stages ") + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--stages: expected times"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "rep")) << bad;
+  }
+}
+
+// Output paths of `mdem run`: each refused at once, and whatever was there is left as it was.
+TEST(OutputPaths, RunRefusesDevicesFoldersItsInputOtherKindsAndEarlierResultsWithoutForce) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "s.yaml") << block();
+  ASSERT_EQ(::mkfifo((dir / "pipe.h5").c_str(), 0644), 0);
+  fs::create_directories(dir / "folder");
+  std::ofstream(dir / "notes.h5") << "my notes, not a run\n";
+  std::ofstream(dir / "view.xdmf") << "<?xml version=\"1.0\"?><Xdmf/>\n";
+  std::ofstream(dir / "scenario.h5") << block();  // a scenario that happens to end in .h5
+  fs::create_symlink("/dev/null", dir / "null.h5");
+  {
+    mdem::h5::File foreign((dir / "foreign.h5").string(), mdem::h5::File::Mode::create);
+    foreign.write<double>("/data", {1.0, 2.0, 3.0});
+    foreign.close();
+  }
+  const struct {
+    std::string args, path;
+    std::vector<std::string> says;
+  } cases[] = {
+      {"run s.yaml -q -o /dev/null", "/dev/null", {"-o /dev/null: is a character device", "not replacing it"}},
+      {"run s.yaml -q -o null.h5", "/dev/null", {"-o null.h5: is a character device"}},
+      {"run s.yaml -q -o pipe.h5", (dir / "pipe.h5").string(), {"-o pipe.h5: is a FIFO"}},
+      {"run s.yaml -q -o folder", (dir / "folder").string(), {"-o folder: is a folder"}},
+      {"run scenario.h5 -q -o scenario.h5", (dir / "scenario.h5").string(), {"is the input file"}},
+      {"run s.yaml -q -o view.xdmf", (dir / "view.xdmf").string(), {"-o view.xdmf: expected a NAME.h5 name"}},
+      {"run s.yaml -q -o s.yaml", (dir / "s.yaml").string(), {"-o s.yaml: expected a NAME.h5 name"}},
+      {"run s.yaml -q -o notes.h5 --force", (dir / "notes.h5").string(), {"-o notes.h5: exists and is not an HDF5 file"}},
+      {"run s.yaml -q -o foreign.h5 --force", (dir / "foreign.h5").string(),
+       {"-o foreign.h5: exists and is an HDF5 file that is not an mdem run"}},
+  };
+  for (const auto& c : cases) {
+    const std::string before = fingerprint(c.path);
+    const std::vector<std::string> files = listing(dir.path());
+    const Cli r = run_mdem(dir, c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    for (const auto& piece : c.says) EXPECT_NE(r.err.find(piece), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(fingerprint(c.path), before) << c.args;
+    EXPECT_EQ(joined(listing(dir.path())), joined(files)) << c.args;
+  }
+
+  // An earlier run: refused without --force (byte-identical), replaced with it.
+  ASSERT_EQ(run_mdem(dir, "run s.yaml -q -o run.h5").status, 0);
+  const std::string run_before = fingerprint(dir / "run.h5"), xdmf_before = fingerprint(dir / "run.xdmf");
+  const Cli again = run_mdem(dir, "run s.yaml -q -o run.h5");
+  EXPECT_EQ(again.status, 2) << again.err;
+  EXPECT_NE(again.err.find("-o run.h5: holds an mdem run already; not replacing it (--force replaces an existing result)"),
+            std::string::npos)
+      << again.err;
+  EXPECT_EQ(fingerprint(dir / "run.h5"), run_before);
+  EXPECT_EQ(fingerprint(dir / "run.xdmf"), xdmf_before);
+  const Cli forced = run_mdem(dir, "run s.yaml -q -o run.h5 --force");
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_FALSE(fs::exists(dir / "run.h5.lock"));
+  // NAME.xdmf of another kind is refused even with --force; an XDMF alone (its run gone) is not
+  // a result and is replaced.
+  std::ofstream(dir / "other.xdmf") << "my notes\n";
+  const std::string notes = fingerprint(dir / "other.xdmf");
+  const Cli foreign_xdmf = run_mdem(dir, "run s.yaml -q -o other.h5 --force");
+  EXPECT_EQ(foreign_xdmf.status, 2) << foreign_xdmf.err;
+  EXPECT_NE(foreign_xdmf.err.find("-o other.xdmf: exists and is not an XDMF file"), std::string::npos) << foreign_xdmf.err;
+  EXPECT_EQ(fingerprint(dir / "other.xdmf"), notes);
+  EXPECT_FALSE(fs::exists(dir / "other.h5"));
+  fs::remove(dir / "run.h5");
+  EXPECT_EQ(run_mdem(dir, "run s.yaml -q -o run.h5").status, 0);
+}
+
+// `mdem calibrate`: every file it would write is checked before the mix's first virtual test.
+TEST(OutputPaths, CalibrateChecksEveryOutputBeforeTheFirstVirtualTest) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "q.mix.yaml") << kTinyMix;
+  std::ofstream(dir / "other.yaml") << "hello: world\n";
+  fs::copy_file(kSource / "materials/c30.material.yaml", dir / "c30.material.yaml");
+  std::ofstream(dir / "d.curves.csv") << "my own table\n";
+  fs::create_symlink("/dev/null", dir / "null.material.yaml");
+  const struct {
+    std::string args, path;
+    std::vector<std::string> says;
+  } cases[] = {
+      {"calibrate q.mix.yaml -o /dev/null", "/dev/null", {"-o /dev/null: expected a NAME.material.yaml name"}},
+      {"calibrate q.mix.yaml -o null.material.yaml", "/dev/null", {"-o null.material.yaml: is a character device"}},
+      {"calibrate q.mix.yaml -o nowhere/q.material.yaml", (dir / "q.mix.yaml").string(),
+       {"-o nowhere/q.material.yaml: the folder", "does not exist"}},
+      {"calibrate q.mix.yaml -o q.mix.yaml", (dir / "q.mix.yaml").string(), {"-o q.mix.yaml: is the input file"}},
+      {"calibrate q.mix.yaml -o .", (dir / "q.mix.yaml").string(), {"-o .: expected a NAME.material.yaml name"}},
+      {"calibrate q.mix.yaml -o other.yaml --force", (dir / "other.yaml").string(),
+       {"-o other.yaml: exists and is not an mdem material file"}},
+      {"calibrate q.mix.yaml -o c30.material.yaml", (dir / "c30.material.yaml").string(),
+       {"-o c30.material.yaml: holds an mdem material already", "--force replaces an existing result"}},
+      {"calibrate q.mix.yaml -o d.material.yaml --force", (dir / "d.curves.csv").string(),
+       {"-o d.curves.csv: exists and is not an mdem curves file"}},
+  };
+  for (const auto& c : cases) {
+    const std::string before = fingerprint(c.path);
+    const std::vector<std::string> files = listing(dir.path());
+    const Cli r = run_mdem(dir, c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    for (const auto& piece : c.says) EXPECT_NE(r.err.find(piece), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(fingerprint(c.path), before) << c.args;
+    EXPECT_EQ(joined(listing(dir.path())), joined(files)) << c.args;
+  }
+}
+
+// `mdem report` and `mdem demo` write folders: a file there, or an earlier result, is refused.
+TEST(OutputPaths, ReportAndDemoRefuseAFileOrAnEarlierResultWithoutForce) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "s.yaml") << block();
+  ASSERT_EQ(run_mdem(dir, "run s.yaml -q -o s.h5").status, 0);
+  std::ofstream(dir / "notes.txt") << "not a folder\n";
+  fs::create_directories(dir / "old");
+  std::ofstream(dir / "old/report.html") << "<html>an earlier report</html>\n";
+  fs::create_directories(dir / "demo");
+  fs::copy_file(dir / "s.h5", dir / "demo/run.h5");
+  const struct {
+    std::string args, path;
+    std::vector<std::string> says;
+  } cases[] = {
+      {"report s.h5 -o notes.txt --no-pdf --no-animation", (dir / "notes.txt").string(),
+       {"-o notes.txt: exists and is a file, not a folder"}},
+      {"report s.h5 -o /dev/null --no-pdf --no-animation", "/dev/null", {"-o /dev/null: is a character device"}},
+      {"report s.h5 -o old --no-pdf --no-animation", (dir / "old/report.html").string(),
+       {"-o old: holds an mdem report", "--force replaces an existing result"}},
+      {"demo -o demo --duration 0.0001", (dir / "demo/run.h5").string(),
+       {"-o demo: holds an mdem demo", "--force replaces an existing result"}},
+      {"demo -o notes.txt --duration 0.0001", (dir / "notes.txt").string(), {"-o notes.txt: exists and is a file"}},
+  };
+  for (const auto& c : cases) {
+    const std::string before = fingerprint(c.path);
+    const Cli r = run_mdem(dir, c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    for (const auto& piece : c.says) EXPECT_NE(r.err.find(piece), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(fingerprint(c.path), before) << c.args;
+  }
+  const std::string old_report = fingerprint(dir / "old/report.html");
+  const Cli forced = run_mdem(dir, "report s.h5 -o old --no-pdf --no-animation --force");
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_NE(fingerprint(dir / "old/report.html"), old_report);
+}
+
+// A run.h5 whose discs are nowhere (NaN) is not reported as undamaged.
+TEST(OutputPaths, ReportRefusesARunWithNonFinitePositions) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "s.yaml") << block();
+  ASSERT_EQ(run_mdem(dir, "run s.yaml -q -o s.h5").status, 0);
+  {
+    mdem::h5::File f((dir / "s.h5").string(), mdem::h5::File::Mode::write);
+    const std::vector<hsize_t> dims = f.dims("/frames/position");
+    ASSERT_EQ(dims.size(), 3u);
+    std::vector<double> nan(dims[0] * dims[1] * dims[2], std::numeric_limits<double>::quiet_NaN());
+    f.remove("/frames/position");
+    f.write("/frames/position", nan, dims);
+    f.close();
+  }
+  const Cli r = run_mdem(dir, "report s.h5 -o rep --no-pdf --no-animation");
+  EXPECT_EQ(r.status, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("s.h5: /frames/position: frame "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the run is not valid"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "rep/report.html"));
+  EXPECT_FALSE(fs::exists(dir / "rep/summary.json"));
+}
+
+namespace {
+
+pid_t spawn(const fs::path& dir, const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> all = {MDEM_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {  // only async-signal-safe calls until exec
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+    }
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int exit_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+// Two runs to one output started at the same instant: one runs, the other exits 2 at once with
+// "another mdem run is writing it" (it used to lose the race inside HDF5 and exit 1, "is the
+// folder writable?", having truncated the winner's NAME.partial).
+TEST(OutputLock, TwoRunsStartedTogetherOneRunsTheOtherExitsTwo) {
+  const mdem::test::ScratchDir dir;
+  // block-inline for 20 ms at a tenth of the speed: ~45 000 steps, a second or more, so that
+  // the two overlap whatever the machine's load.
+  std::ofstream(dir / "s.yaml") << replaced(replaced(block(), "velocity: 0.5 m/s", "velocity: 0.05 m/s"),
+                                            "duration: 0.4 ms", "duration: 20 ms");
+  for (int round = 0; round < 3; ++round) {
+    const pid_t a = spawn(dir.path(), {"run", "s.yaml", "-q", "--threads", "1", "-o", "run.h5", "--force"}, dir / "a.log");
+    const pid_t b = spawn(dir.path(), {"run", "s.yaml", "-q", "--threads", "1", "-o", "run.h5", "--force"}, dir / "b.log");
+    const int ca = exit_code(a), cb = exit_code(b);
+    const std::string la = read_text(dir / "a.log"), lb = read_text(dir / "b.log");
+    EXPECT_TRUE((ca == 0 && cb == 2) || (ca == 2 && cb == 0)) << "round " << round << ": " << ca << " " << cb << "\n"
+                                                               << la << "\n" << lb;
+    const std::string& loser = ca == 2 ? la : lb;
+    EXPECT_NE(loser.find("run.h5: another mdem run is writing it"), std::string::npos) << loser;
+    EXPECT_EQ(std::count(loser.begin(), loser.end(), '\n'), 1) << loser;
+    EXPECT_FALSE(fs::exists(dir / "run.h5.lock"));
+    EXPECT_FALSE(fs::exists(dir / "run.h5.partial"));
+    EXPECT_TRUE(fs::exists(dir / "run.h5"));
+  }
+}
+
+// A second calibration to the -o of one under way would share its journal: refused, whether the
+// lock is held by a calibration (a tiny mix takes seconds; the lock is taken before the mix is
+// read) or by anything else.
+TEST(OutputLock, ASecondCalibrationToTheSameOutputExitsTwo) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "q.mix.yaml") << kTinyMix;
+  {
+    const int fd = ::open((dir / "q.lock").c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    const Cli held = run_mdem(dir, "calibrate q.mix.yaml -o q.material.yaml");
+    ::close(fd);
+    EXPECT_EQ(held.status, 2) << held.err;
+    EXPECT_NE(held.err.find("q.material.yaml: another mdem calibrate is writing it"), std::string::npos) << held.err;
+    EXPECT_FALSE(fs::exists(dir / "q.journal"));
+    fs::remove(dir / "q.lock");
+  }
+  const pid_t first = spawn(dir.path(), {"calibrate", "q.mix.yaml", "-o", "q.material.yaml"}, dir / "first.log");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir / "q.journal") && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(dir / "q.journal")) << read_text(dir / "first.log");
+  const Cli second = run_mdem(dir, "calibrate q.mix.yaml -o q.material.yaml");
+  const bool first_done = fs::exists(dir / "q.material.yaml");
+  ::kill(first, SIGKILL);
+  exit_code(first);
+  ASSERT_FALSE(first_done) << "the first calibration ended before the second started; no overlap to test";
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_NE(second.err.find("q.material.yaml: another mdem calibrate is writing it"), std::string::npos) << second.err;
+}
+
+// The alias bomb of issue 15: nine levels of nine aliases (9^9 values to walk) are refused at once.
+TEST(YamlLimits, AnAliasBombIsRefusedWithALocatedError) {
+  const std::string bomb = read_text(kSource / "fuzz/seeds/scenario/alias-bomb.yaml");
+  ASSERT_NE(bomb.find("&a9"), std::string::npos);
+  try {
+    mdem::app::Node::load_string(bomb, "bomb.yaml");
+    ADD_FAILURE() << "the bomb was accepted";
+  } catch (const mdem::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("bomb.yaml:", 0), 0u) << what;
+    EXPECT_NE(what.find("alias bomb"), std::string::npos) << what;
+  }
+  // The same shape two levels deep is an ordinary file.
+  EXPECT_NO_THROW(mdem::app::Node::load_string("a: &a [1, 2]\nb: [*a, *a]\n", "small.yaml"));
+}
