@@ -62,10 +62,11 @@ std::vector<fs::path> entries(const fs::path& cache) {
   return out;
 }
 
-// `mdem run` with XDG_CACHE_HOME and HOME in the scratch folder; stderr in *err.
+// `mdem run` with XDG_CACHE_HOME and HOME in the scratch folder; stderr in *err. --force: the
+// tests run the scenario again into the same run.h5 to see the cache hit.
 int run_with_cache(const test::ScratchDir& dir, std::string* err) {
   const std::string cmd = "XDG_CACHE_HOME=" + (dir / "xdg").string() + " HOME=" + (dir / "home").string() + " " +
-                          std::string(MDEM_BINARY) + " run " + (dir / "s.yaml").string() + " -q --threads 1 -o " +
+                          std::string(MDEM_BINARY) + " run " + (dir / "s.yaml").string() + " -q --force --threads 1 -o " +
                           (dir / "run.h5").string() + " > " + (dir / "out.txt").string() + " 2> " +
                           (dir / "err.txt").string();
   const int status = std::system(cmd.c_str());

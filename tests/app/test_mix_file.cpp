@@ -120,7 +120,7 @@ TEST(MixFile, BadMixesGiveOneLocatedLine) {
   // E ≤ 0
   {
     const std::string e = error_of(replaced(kC30, "33 GPa", "-33 GPa"));
-    expect_located(e, "youngs_modulus: expected a positive pressure", 2);
+    expect_located(e, "youngs_modulus: expected a pressure from 0.01 to 1000 GPa", 2);
     EXPECT_EQ(e.rfind("mix.yaml:2:17: ", 0), 0u) << e;
   }
   expect_located(error_of(replaced(kC30, "33 GPa", "0 GPa")), "youngs_modulus:", 2);

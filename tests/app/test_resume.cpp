@@ -298,7 +298,8 @@ TEST(Resume, BadOutputIsRefusedBeforeTheRunStarts) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.output.find("does not exist"), std::string::npos) << missing.output;
   EXPECT_EQ(missing.output.find("mdem run:"), std::string::npos) << "the run must not start";
-  const std::string notes = (work_dir() / "notes.txt").string();
+  // Named like a run (a .txt name is refused by its name alone, tests/app/test_output_paths.cpp).
+  const std::string notes = (work_dir() / "notes.h5").string();
   std::ofstream(notes) << "precious\n";
   const Result typo = run_mdem({"run", scenario, "-o", notes});
   EXPECT_EQ(typo.code, 2);
