@@ -425,10 +425,10 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
     records::SineSpec spec;
     spec.amplitude = g["amplitude"].quantity(D::acceleration);
     // The sine is sampled 400 times a period: a period below 0.1 ms (10 kHz, far above any
-    // ground motion) falls under any time step and shakes nothing, and more than 10^8 samples
+    // ground motion) falls under any time step and shakes nothing, and more than 5·10^7 samples
     // is a slip of an exponent, refused before the count is cast (docs/input-format.md).
     spec.period = g["period"].quantity_between(D::time, 1e-4, 1e4, "s", 1.0);
-    constexpr double kMaxSamples = 1e8;
+    constexpr double kMaxSamples = 5e7;  // as records/support_motion.cpp
     if (auto v = g.optional("cycles")) {
       spec.cycles = v->positive();
       if (spec.cycles * 400.0 > kMaxSamples) v->fail(fmt::format("expected at most {:g} cycles, got {}", kMaxSamples / 400.0, v->text()));

@@ -112,7 +112,7 @@ Node Node::load_string(const std::string& text, const std::string& name) {
   // Checked once here so that lookups may take the first match; the depth limit stops alias cycles,
   // the node budget alias bombs (`b: [*a, *a, ...]` nine levels deep is 10^9 nodes to walk, each
   // alias expanded again): no real input comes near kMaxNodes.
-  constexpr std::size_t kMaxNodes = 1'000'000;
+  constexpr std::size_t kMaxNodes = 100'000;
   std::size_t visited = 0;
   const auto check = [&visited](const auto& self, const Node& n, int depth) -> void {
     if (depth > 100) n.fail("nested too deeply");

@@ -108,7 +108,7 @@ void File::open(const std::string& path, Mode mode) {
   path_ = path;
   if (mode == Mode::create) {
     id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id_ < 0) throw Error("cannot create " + path + " (is the folder writable?)");
+    if (id_ < 0) throw Error("cannot create " + path + " (is the folder writable, or the file open in another program?)");
   } else {
     id_ = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
     if (id_ < 0) throw Error("cannot open " + path + " as HDF5 (damaged, truncated or in use?)");

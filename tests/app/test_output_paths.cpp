@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -151,6 +152,29 @@ TEST(CheckedNumbers, AbsurdValuesAreRefusedAtTheirKeyAndWriteNothing) {
        replaced(b, "  concrete:\n    density: 2400 kg/m3", "  concrete: nowhere.material.yaml\n  default:\n    density: 2400 kg/m3"),
        "run j.yaml -q -o j.h5", {"j.yaml:", "nowhere.material.yaml"}},
   };
+  for (const Case& c : cases) expect_refusal(dir, c);
+}
+
+// The same on the RC pier of Fig. 10 (its bundled material by absolute path) and the block.
+TEST(CheckedNumbers, TemplateAndLoadValuesAreRefusedAtTheirKey) {
+  const mdem::test::ScratchDir dir;
+  const std::string pier = replaced(read_text(kSource / "scenarios/paper/fig10-rc-short-rebars-sine.yaml"),
+                                    "../../materials/", (kSource / "materials").string() + "/");
+  const std::string b = block();
+  const std::vector<Case> cases = {
+      {"rebars.cover wider than half the pier", "c.yaml", replaced(pier, "cover: 125 mm", "cover: 600 mm"),
+       "run c.yaml -q -o c.h5", {"c.yaml:15:", "structure.rebars.cover: expected less than half the width (0.5 m), got 600 mm"}},
+      {"cycles 1e15", "y.yaml", replaced(pier, "cycles: 5,", "cycles: 1e15,"), "run y.yaml -q -o y.h5",
+       {"y.yaml:22:", "load.ground_motion.cycles: expected at most 125000 cycles"}},
+      {"sine period 1e-300 s", "q.yaml", replaced(pier, "period: 0.2 s", "period: 1e-300 s"), "run q.yaml -q -o q.h5",
+       {"q.yaml:22:", "load.ground_motion.period: expected a time from 0.0001 to 10000 s"}},
+      {"nx 1e9", "n.yaml", replaced(b, "nx: 12", "nx: 1000000000"), "run n.yaml -q -o n.h5",
+       {"n.yaml:6:7: structure.nx: expected a whole number from 1 to 10000000"}},
+      {"a mix of 1e300 GPa as a member's material", "m.yaml",
+       replaced(pier, (kSource / "materials/c30-triangular.material.yaml").string(), "x.mix.yaml"),
+       "run m.yaml -q -o m.h5", {"x.mix.yaml:2:17: youngs_modulus: expected a pressure from 0.01 to 1000 GPa"}},
+  };
+  std::ofstream(dir / "x.mix.yaml") << replaced(kTinyMix, "30 GPa", "1e300 GPa");
   for (const Case& c : cases) expect_refusal(dir, c);
 }
 
@@ -424,6 +448,36 @@ TEST(OutputLock, ASecondCalibrationToTheSameOutputExitsTwo) {
   ASSERT_FALSE(first_done) << "the first calibration ended before the second started; no overlap to test";
   EXPECT_EQ(second.status, 2) << second.err;
   EXPECT_NE(second.err.find("q.material.yaml: another mdem calibrate is writing it"), std::string::npos) << second.err;
+}
+
+// A full disk while calibrating (a file-size limit stands in for it): exit 5, documented, not 1;
+// the lock is released and the journal kept for the same command to resume.
+TEST(OutputLock, CalibrationOnAFullDiskExitsFive) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "q.mix.yaml") << kTinyMix;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit lim{1024, 1024};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    ::signal(SIGXFSZ, SIG_IGN);  // writes past the limit fail with EFBIG, as on a full disk
+    if (::chdir(dir.path().c_str()) != 0) ::_exit(126);
+    const int fd = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+    }
+    ::execl(MDEM_BINARY, MDEM_BINARY, "calibrate", "q.mix.yaml", "-o", "q.material.yaml", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const int code = exit_code(pid);
+  const std::string log = read_text(dir / "log.txt");
+  EXPECT_EQ(code, 5) << log;
+  EXPECT_NE(log.find("mdem calibrate: output failed: q.journal: cannot write the calibration journal"),
+            std::string::npos)
+      << log;
+  EXPECT_TRUE(fs::exists(dir / "q.journal"));
+  EXPECT_FALSE(fs::exists(dir / "q.lock"));
+  EXPECT_FALSE(fs::exists(dir / "q.material.yaml"));
 }
 
 // The alias bomb of issue 15: nine levels of nine aliases (9^9 values to walk) are refused at once.
