@@ -8,7 +8,7 @@ cd "$1"
 public="
 h5/file.hpp
 solver/assembly.hpp solver/material.hpp solver/model.hpp solver/simulation.hpp solver/run.hpp
-solver/run_writer.hpp solver/checkpoint.hpp
+solver/run_writer.hpp solver/checkpoint.hpp solver/threads.hpp
 records/records.hpp records/baseline.hpp records/generators.hpp records/integrate.hpp records/interpolate.hpp
 records/readers.hpp records/record.hpp records/resample.hpp records/response_spectrum.hpp records/scaling.hpp
 records/support_motion.hpp records/time_series.hpp records/units.hpp
