@@ -78,6 +78,9 @@ int main(int argc, char** argv) {
       ->check(kDuration);
   run_cmd->add_flag("--force", run.force, "replace an existing run at OUTPUT (never a file of another kind)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+  run_cmd->add_option("--progress-every", run.progress_every,
+                      "wall time between progress lines when stderr is not a terminal, and in OUTPUT's .log (30s, 2min, off)")
+      ->capture_default_str();
   run_cmd->add_flag("--allow-uncalibrated", run.allow_uncalibrated,
                     "run a material on a packing it was not calibrated on (adapted; the warning is kept in run.h5)");
 
@@ -113,6 +116,7 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    for (int k = 0; k < argc; ++k) run.command_line += (k ? " " : "") + std::string(argv[k]);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     // Bad command line: one line and status 2, like any other bad input.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <ctime>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -117,7 +119,34 @@ static void check_counts(const Scenario& sc, const solver::Simulation& sim, bool
   }
 }
 
+namespace {
+
+std::string now_text() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&t));
+  return buf;
+}
+
+int run_command_logged(const RunArgs& args, RunLog& log);
+
+}  // namespace
+
+// NAME.log beside the output: the command, the version, everything the run prints, a progress
+// line every --progress-every and the exit status. A run refused for bad input writes none.
 int run_command(const RunArgs& args) {
+  RunLog log;
+  log.line("mdem " + std::string(MDEM_VERSION) + ", started " + now_text());
+  if (!args.command_line.empty()) log.line("command: " + args.command_line);
+  const int status = run_command_logged(args, log);
+  log.line("exit status " + std::to_string(status) + " at " + now_text());
+  return status;
+}
+
+namespace {
+
+int run_command_logged(const RunArgs& args, RunLog& log) {
+  const double progress_every = parse_progress_every(args.progress_every);
   int64_t checkpoint_steps = 0;
   double checkpoint_seconds = 0.0;
   parse_checkpoint_every(args.checkpoint_every, &checkpoint_steps, &checkpoint_seconds);
@@ -193,6 +222,15 @@ int run_command(const RunArgs& args) {
     opt.thread_change = [](const std::string& line) { std::cerr << "mdem run: " << line << "\n"; };
   }
   for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
+  {
+    const std::string log_path = std::filesystem::path(output).replace_extension(".log").string();
+    std::error_code ec;
+    const auto st = std::filesystem::symlink_status(log_path, ec);
+    const bool other_kind = !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
+    if (other_kind || !log.open(log_path, resume))
+      std::cerr << "warning: " << log_path << ": " << (other_kind ? "not a regular file" : "cannot be written")
+                << "; the run keeps no log\n";
+  }
 
   std::cout << "mdem run: " << m.name << "\n";
   if (resume)
@@ -210,7 +248,16 @@ int run_command(const RunArgs& args) {
             << std::flush;
 
   const bool show = progress_wanted(args.quiet);
-  if (show) opt.progress = print_progress;
+  const bool batch = !args.quiet && !show;  // stderr is a file or a pipe: full lines, every progress_every
+  auto last_line = std::chrono::steady_clock::now();
+  opt.progress = [&](const solver::Progress& p) {
+    if (show) print_progress(p);
+    const auto now = std::chrono::steady_clock::now();
+    if (progress_every <= 0.0 || std::chrono::duration<double>(now - last_line).count() < progress_every) return;
+    last_line = now;
+    if (batch) std::cerr << "  " << progress_line(p) << std::endl;
+    else log.line(progress_line(p));
+  };
   g_stop = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -248,5 +295,7 @@ int run_command(const RunArgs& args) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace mdem::app

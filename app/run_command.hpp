@@ -16,6 +16,8 @@ struct RunArgs {
   int threads = 0;
   double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
   bool quiet = false;
+  std::string progress_every = "30s";  // a progress line this often when stderr is not a terminal, and in NAME.log
+  std::string command_line;            // as typed, for NAME.log
   bool force = false;       // replace an earlier run at OUTPUT (never another kind of file)
   // Run a material on a packing it was not calibrated on (adapted, with a warning kept in
   // /meta/warnings) instead of stopping with an input error.
