@@ -7,3 +7,11 @@ target_link_libraries(mdem_app PUBLIC mdem_solver mdem_records mdem_structures m
 add_executable(mdem main.cpp)
 target_link_libraries(mdem PRIVATE mdem_app CLI11::CLI11)
 set_target_properties(mdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The commit for `mdem --version`, as configured (a fresh clone or `make configure` updates it).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE MDEM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+if(NOT git_status EQUAL 0 OR MDEM_COMMIT STREQUAL "")
+  set(MDEM_COMMIT "unknown")
+endif()
+target_compile_definitions(mdem PRIVATE MDEM_COMMIT="${MDEM_COMMIT}")
+target_link_libraries(mdem PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt GSL::gsl)

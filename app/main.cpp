@@ -1,5 +1,11 @@
 // mdem command line: run, calibrate, report, demo. Bad input: one line on stderr, exit status 2.
 #include <CLI/CLI.hpp>
+#include <gsl/gsl_version.h>
+#include <omp.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <nlopt.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -10,6 +16,9 @@
 #include "app/demo_command.hpp"
 #include "app/output_path.hpp"
 #include "app/run_command.hpp"
+#include "app/units.hpp"
+#include "h5/file.hpp"
+#include "mdem/physics_version.hpp"
 #include "mdem/input_error.hpp"
 #include "reports/calibration_report.hpp"
 #include "reports/report.hpp"
@@ -34,32 +43,54 @@ std::vector<double> parse_times(const std::string& list) {
   return out;
 }
 
-// --duration: CLI11's PositiveNumber lets "nan" through (nan <= 0 is false), and a run then
-// kept the scenario's duration without a word.
+// --duration: seconds, or a time with its unit as in the YAML ("10 ms", "2.5s", "1 min").
+// CLI11's PositiveNumber lets "nan" through (nan <= 0 is false), and a run then kept the
+// scenario's duration without a word. The validator turns the text into seconds.
 const CLI::Validator kDuration(
     [](std::string& text) -> std::string {
+      double v = 0.0;
       try {
         std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v) && v > 0.0) return "";
+        v = std::stod(text, &used);
+        if (used != text.size()) v = mdem::app::parse_quantity(text, mdem::app::Dimension::time);
       } catch (const std::exception&) {
+        v = 0.0;
       }
-      return "expected a finite duration > 0 in seconds, got \"" + text + "\"";
+      if (std::isfinite(v) && v > 0.0) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        text = buf;
+        return "";
+      }
+      return "expected a finite duration > 0 (seconds, or with a unit: 10 ms, 2 s, 1 min), got \"" + text + "\"";
     },
-    "SECONDS");
+    "TIME");
+
+// "mdem 0.1.0 (commit 1a2b3c4)" and the libraries it was built with.
+std::string version_text() {
+  std::ostringstream o;
+  o << "mdem " << MDEM_VERSION << " (commit " << MDEM_COMMIT << ", physics version " << mdem::kPhysicsVersion << ")\n"
+    << "built with HDF5 " << mdem::h5::library_version() << ", Eigen " << EIGEN_WORLD_VERSION << "."
+    << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << ", GSL " << GSL_VERSION << ", NLopt " << nlopt::version_major()
+    << "." << nlopt::version_minor() << "." << nlopt::version_bugfix() << ", CLI11 " << CLI11_VERSION << ", OpenMP "
+    << _OPENMP;
+  return o.str();
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"mdem — Modified Distinct Element Method: how concrete structures crack and fail under earthquakes"};
-  app.set_version_flag("--version", std::string("mdem ") + MDEM_VERSION);
+  app.set_version_flag("-V,--version", version_text());
   app.require_subcommand(1);
-  app.footer("Examples:\n  mdem run scenarios/paper/fig10-rc-short-rebars-sine.yaml -o run.h5 --threads 2\n"
+  app.footer("Examples:\n  mdem run scenarios/paper/fig10-rc-short-rebars-sine.yaml -o run.h5\n"
              "  mdem report run.h5 -o report/\n  mdem calibrate materials/c30.mix.yaml -o c30.material.yaml\n"
              "  mdem demo -o demo-output");
 
   mdem::app::RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario and write run.h5 (+ run.xdmf for ParaView)");
+  run_cmd->footer("Examples:\n  mdem run scenarios/rc-pier-elcentro.yaml -o pier.h5 --duration 8s\n"
+                  "  mdem run --resume pier.h5\n  nohup mdem run my-wall.yaml -o wall.h5 --progress-every 1min &");
   auto* run_scenario = run_cmd->add_option("scenario", run.scenario, "scenario.yaml (not with --resume)")
                            ->check(CLI::ExistingFile);
   auto* run_output = run_cmd->add_option("-o,--output", run.output, "output file")->capture_default_str();
@@ -74,8 +105,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run_threads,
                       "auto (default: the usable cores, fewer while fewer run faster) or N; results are identical "
                       "for any count");
-  run_cmd->add_option("--duration", run.duration, "simulated time in seconds, instead of the scenario's")
-      ->check(kDuration);
+  run_cmd->add_option("--duration", run.duration, "simulated time (seconds, or with a unit: 10 ms, 8 s, 1 min), instead of the scenario's")
+      ->transform(kDuration);
   run_cmd->add_flag("--force", run.force, "replace an existing run at OUTPUT (never a file of another kind)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
   run_cmd->add_option("--progress-every", run.progress_every,
@@ -86,6 +117,8 @@ int main(int argc, char** argv) {
 
   mdem::app::CalibrateArgs cal;
   auto* cal_cmd = app.add_subcommand("calibrate", "Fit micro-parameters to a concrete mix (writes material.yaml)");
+  cal_cmd->footer("Examples:\n  mdem calibrate materials/c30.mix.yaml -o my-c30.material.yaml\n"
+                  "  mdem report my-c30.curves.h5 -o c30-report/   # the virtual tests against the targets");
   cal_cmd->add_option("mix", cal.mix, "mix.yaml")->required()->check(CLI::ExistingFile);
   cal_cmd->add_option("-o,--output", cal.output, "material.yaml to write")->required();
   cal_cmd->add_option("--threads", cal_threads,
@@ -99,6 +132,8 @@ int main(int argc, char** argv) {
   std::string stages;
   bool no_pdf = false, no_animation = false, report_force = false;
   auto* rep_cmd = app.add_subcommand("report", "Damage report (HTML, figures, summary.json) from one or more run.h5");
+  rep_cmd->footer("Examples:\n  mdem report pier.h5 -o pier-report/\n"
+                  "  mdem report fig9.h5 fig10.h5 -o compare/   # side by side\n  mdem report run.h5 --stages 0.5,1,2");
   rep_cmd->add_option("runs", report_inputs, "run.h5 files (several: side by side)")->required();
   rep_cmd->add_option("-o,--output", report_out, "output folder")->capture_default_str();
   rep_cmd->add_option("--stages", stages, "stage times in seconds, e.g. 0.1,0.2,0.5 (default: automatic)");
@@ -108,12 +143,38 @@ int main(int argc, char** argv) {
 
   mdem::app::DemoArgs demo;
   auto* demo_cmd = app.add_subcommand("demo", "Calibrated material + RC pier under El Centro + report, on bundled defaults");
+  demo_cmd->footer("Example:\n  mdem demo -o demo-output   # demo-output/run.h5, run.log, report/report.html");
   demo_cmd->add_option("-o,--output", demo.output, "output folder")->capture_default_str();
   demo_cmd->add_option("--threads", demo_threads, "auto (default) or N, as for run");
   demo_cmd->add_option("--duration", demo.duration, "simulated time in seconds (default: the scenario's)")
-      ->check(kDuration);
+      ->transform(kDuration);
   demo_cmd->add_flag("--force", demo.force, "replace an earlier demo in the output folder");
 
+  // `mdem help [command]`, `mdem version`, and a word that is no command (CLI11 would say only
+  // "A subcommand is required").
+  const std::vector<std::string> commands = {"run", "calibrate", "report", "demo"};
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string first = argv[1];
+    if (first == "help") {
+      const std::string of = argc >= 3 ? argv[2] : "";
+      for (auto* sub : app.get_subcommands({}))
+        if (sub->get_name() == of) {
+          std::cout << sub->help();
+          return 0;
+        }
+      std::cout << app.help();
+      return 0;
+    }
+    if (first == "version") {
+      std::cout << version_text() << "\n";
+      return 0;
+    }
+    if (std::find(commands.begin(), commands.end(), first) == commands.end()) {
+      std::cerr << "mdem: unknown command \"" << first << "\"; the commands are run, calibrate, report, demo "
+                << "(mdem help COMMAND)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
     for (int k = 0; k < argc; ++k) run.command_line += (k ? " " : "") + std::string(argv[k]);

@@ -523,4 +523,10 @@ void Appendable::truncate(hsize_t rows) {
   rows_ = rows;
 }
 
+std::string library_version() {
+  unsigned major = 0, minor = 0, release = 0;
+  H5get_libversion(&major, &minor, &release);
+  return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(release);
+}
+
 }  // namespace mdem::h5

@@ -36,6 +36,9 @@ void init();
 // True when path is a readable HDF5 file (signature check only; nothing is opened for long).
 bool is_hdf5(const std::string& path);
 
+// "1.10.8": the HDF5 library this build runs on (mdem --version).
+std::string library_version();
+
 class File {
  public:
   enum class Mode { create, read, write };  // create truncates; write opens an existing file
