@@ -217,6 +217,8 @@ int run_command_logged(const RunArgs& args, RunLog& log) {
   if (resume) opt.resume_from = from.source;
   opt.warnings = sc.warnings;  // a resumed run keeps those its file has
   opt.facts = sc.facts;
+  opt.division_materials = sc.material_names;
+  opt.division_properties = sc.material_properties;
   if (auto_threads && cores.count > 1) {
     opt.adapt_threads = cores.count;
     opt.thread_change = [](const std::string& line) { std::cerr << "mdem run: " << line << "\n"; };

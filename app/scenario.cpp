@@ -376,9 +376,31 @@ std::string gravel_for(const structures::PackingSpec& p) {
 
 // The solver material of one source for a structure of thickness t, member disc size
 // mean_diameter and packing `packing`.
+// One line on what a material is: its macroscopic properties as measured in its own virtual
+// tests (else its targets), and what it was calibrated on; /divisions/properties, the report.
+std::string describe_material(const MaterialFile& file, MaterialSource::Kind kind) {
+  if (kind == MaterialSource::Kind::inline_micro) return "micro-parameters given inline (no macroscopic properties)";
+  const std::optional<MaterialProperties>& p = file.measured ? file.measured : file.target;
+  std::string s = file.name.empty() ? std::string("(unnamed)") : file.name;
+  char buf[320];
+  if (p) {
+    std::snprintf(buf, sizeof buf, ": E %.3g GPa, nu %.2f", p->youngs_modulus / 1e9, p->poisson_ratio);
+    s += buf;
+    if (p->compressive_strength > 0) s += (std::snprintf(buf, sizeof buf, ", f'c %.3g MPa", p->compressive_strength / 1e6), buf);
+    if (p->tensile_strength > 0) s += (std::snprintf(buf, sizeof buf, ", f_t %.3g MPa", p->tensile_strength / 1e6), buf);
+    if (p->strain_at_peak > 0) s += (std::snprintf(buf, sizeof buf, ", strain at peak %.3g permil", p->strain_at_peak * 1e3), buf);
+    if (p->fracture_energy > 0) s += (std::snprintf(buf, sizeof buf, ", G_f %.3g J/m2", p->fracture_energy), buf);
+    s += file.measured ? " (measured in its virtual tests)" : " (targets)";
+  }
+  std::snprintf(buf, sizeof buf, "; rho %.4g kg/m3; calibrated on a %s packing", file.micro.density, file.packing.c_str());
+  s += buf;
+  if (file.mean_diameter > 0) s += (std::snprintf(buf, sizeof buf, " of %.3g mm mean disc diameter", file.mean_diameter * 1e3), buf);
+  return s;
+}
+
 solver::Material read_material(MaterialSource& src, double thickness, double mean_diameter,
                                const structures::PackingSpec& packing, const ScenarioOptions& options,
-                               std::vector<std::string>* warnings) {
+                               std::vector<std::string>* warnings, std::string* described) {
   src.load();
   const Node& n = src.node;
   const std::string kind = kind_name(packing.kind);
@@ -404,6 +426,7 @@ solver::Material read_material(MaterialSource& src, double thickness, double mea
                  "to calibrate it on the fly, or run with --allow-uncalibrated");
     }
   }
+  *described = describe_material(file, src.kind);
   std::vector<std::string> w;
   solver::Material m = material_for(file, thickness, used_diameter, kind, &w);
   for (auto& s : w) warnings->push_back(n.path() + ": " + s);
@@ -670,13 +693,20 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
 
   // Materials per division: its own name, else `rebar`→`steel`, else `concrete`/`default`.
   std::vector<std::pair<std::string, solver::Material>> cache;
+  std::vector<std::string> described;  // beside cache
   auto material_named = [&](const std::string& key) -> const solver::Material& {
-    for (auto& [k, m] : cache)
-      if (k == key) return m;
+    for (std::size_t c = 0; c < cache.size(); ++c)
+      if (cache[c].first == key) {
+        sc.material_properties.push_back(described[c]);
+        return cache[c].second;
+      }
     const auto entries = mats.entries();
     std::size_t at = 0;
     while (entries[at].first != key) ++at;
-    cache.emplace_back(key, read_material(sources[at], t, mean_diameter, packing, options, &sc.warnings));
+    std::string d;
+    cache.emplace_back(key, read_material(sources[at], t, mean_diameter, packing, options, &sc.warnings, &d));
+    described.push_back(d);
+    sc.material_properties.push_back(d);
     return cache.back().second;
   };
   if (bars.built)
@@ -805,6 +835,8 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     capm.kn_pore *= heavier; capm.ks_pore *= heavier; capm.kn_contact *= heavier; capm.ks_contact *= heavier;
     model.materials.push_back(capm);
     sc.material_names.push_back("cap (" + sc.material_names[host] + ", rigid)");
+    sc.material_properties.push_back("the deck: " + sc.material_properties[host] +
+                                     "; its springs never break and are stiffened with the deck's mass");
     model.added_mass.assign(a.size(), 0.0);
     double zmin = 1e300;
     for (std::size_t k : top) {

@@ -15,6 +15,7 @@ struct Scenario {
   double series_every = 0.0005;   // s
   std::string record;             // what drives it, for the run facts ("sine 980 gal, 0.2 s", file name)
   std::vector<std::string> material_names;  // per division
+  std::vector<std::string> material_properties;  // per division: what its material is (E, f'c, f_t, G_f, ρ, packing)
   std::vector<std::string> warnings;        // said once at start (e.g. particle size ≠ calibration size)
   std::vector<std::string> facts;           // what the input built, printed and kept in /meta/facts (e.g. reinforcement)
   // "file:line:column: key: " of the keys whose sense is only known once Δt is (the step and

@@ -216,6 +216,30 @@ std::string animation(const RunReport& r) {
   return "<p class=\"note\">" + esc(r.animation_note) + "</p>";
 }
 
+// Per division: the material the scenario named, its macroscopic properties (as calibrated) and
+// the micro-parameters the run used (/divisions/*).
+std::string materials(const RunReport& r) {
+  const RunFile& f = *r.run;
+  if (f.division_materials().empty() && f.division_micro("kn_pore").empty())
+    return "<p class=\"note\">(this run file keeps no material table: written before mdem stored it)</p>";
+  const std::vector<double> kn = f.division_micro("kn_pore"), beta = f.division_micro("beta"),
+                            cohesion = f.division_micro("cohesion"), uf = f.division_micro("softening_opening"),
+                            bars = f.division_micro("bar_area");
+  auto at = [](const std::vector<double>& v, std::size_t d) { return d < v.size() ? num(v[d]) : std::string("?"); };
+  std::ostringstream o;
+  o << "<table class=\"materials\"><tr><th>division</th><th>material</th><th>properties (as calibrated)</th>"
+       "<th>k<sub>n,p</sub> [N/m]</th><th>&beta;</th><th>C [N]</th><th>u<sub>f</sub> [m]</th><th>bars [mm&sup2;]</th></tr>";
+  for (std::size_t d = 0; d < f.division_count(); ++d) {
+    o << "<tr><td>" << swatch(division_colour(d)) << esc(f.division_names()[d]) << "</td><td>"
+      << esc(d < f.division_materials().size() ? f.division_materials()[d] : "?") << "</td><td>"
+      << esc(d < f.division_properties().size() ? f.division_properties()[d] : "?") << "</td><td>" << at(kn, d)
+      << "</td><td>" << at(beta, d) << "</td><td>" << at(cohesion, d) << "</td><td>" << at(uf, d) << "</td><td>"
+      << (d < bars.size() ? num(bars[d] * 1e6) : std::string("?")) << "</td></tr>";
+  }
+  o << "</table>";
+  return o.str();
+}
+
 std::string notes(const RunReport& r) {
   if (r.notes.empty()) return "<p class=\"note\">none</p>";
   std::string o = "<ul>";
@@ -268,6 +292,7 @@ std::string report_html(const std::vector<RunReport>& runs, const std::string& p
     o << "</tr></table>\n";
   };
   section("Run", facts);
+  section("Materials", materials);
   section("Damage", damage);
   o << "<h3>damage state thresholds</h3>" << thresholds() << "\n";
   section("Stages", stage_grid);

@@ -127,6 +127,18 @@ RunFile::RunFile(const std::string& path) : impl_(std::make_unique<Impl>()), pat
   };
 
   division_names_ = im.read_strings("/divisions/name");
+  for (auto [path, into] : {std::pair{"/divisions/material", &division_materials_},
+                            std::pair{"/divisions/properties", &division_properties_}})
+    if (im.exists(path)) {
+      *into = im.read_strings(path);
+      if (into->size() != division_names_.size()) im.fail(std::string(path) + " does not have one entry per division");
+    }
+  for (const char* name : {"kn_pore", "ks_pore", "kn_contact", "beta", "cohesion", "softening_opening", "density", "bar_area"}) {
+    const std::string path = std::string("/divisions/micro/") + name;
+    if (!im.exists(path)) continue;
+    expect_shape(path, {division_names_.size()});
+    division_micro_.emplace_back(name, im.read_all<double>(path));
+  }
   if (im.exists("/meta/warnings")) meta_.warnings = im.read_strings("/meta/warnings");
   if (im.exists("/meta/facts")) meta_.facts = im.read_strings("/meta/facts");
   radius_ = im.read_all<double>("/particles/radius");
@@ -340,6 +352,12 @@ const CrackEvents& RunFile::cracks() const {
     impl_->cracks = std::move(c);
   }
   return *impl_->cracks;
+}
+
+std::vector<double> RunFile::division_micro(const std::string& name) const {
+  for (const auto& [k, v] : division_micro_)
+    if (k == name) return v;
+  return {};
 }
 
 }  // namespace mdem::reports

@@ -63,6 +63,11 @@ class RunFile {
   std::size_t division_count() const { return division_names_.size(); }
 
   const std::vector<std::string>& division_names() const { return division_names_; }
+  // /divisions/material and /divisions/properties (empty when the run file has none).
+  const std::vector<std::string>& division_materials() const { return division_materials_; }
+  const std::vector<std::string>& division_properties() const { return division_properties_; }
+  // /divisions/micro/<name> [D] (empty when absent): the micro-parameters the run used.
+  std::vector<double> division_micro(const std::string& name) const;
   const std::vector<std::string>& support_names() const { return support_names_; }
   const std::vector<double>& radius() const { return radius_; }               // m [N]
   const std::vector<double>& mass() const { return mass_; }                   // kg [N] (empty if absent)
@@ -100,6 +105,8 @@ class RunFile {
   std::unique_ptr<Impl> impl_;
   std::string path_;
   RunMeta meta_;
+  std::vector<std::string> division_materials_, division_properties_;
+  std::vector<std::pair<std::string, std::vector<double>>> division_micro_;
   std::vector<std::string> division_names_, support_names_;
   std::vector<double> radius_, mass_, initial_position_, bond_rest_length_, frame_time_;
   std::vector<int32_t> division_, support_, bond_i_, bond_j_, bond_division_;

@@ -160,6 +160,7 @@ RunOutcome run(Simulation& sim, const RunOptions& opt) {
     loop.frame_every = std::max<int64_t>(1, static_cast<int64_t>(std::llround(opt.frames_every / dt)));
     loop.series_every = std::max<int64_t>(1, static_cast<int64_t>(std::llround(opt.series_every / dt)));
     writer = std::make_unique<RunWriter>(opt.output, sim, opt.scenario_path, opt.facts, opt.warnings);
+    writer->materials(opt.division_materials, opt.division_properties);
     const Observables o = sim.observe();
     watch.start(sim, o, loop.energy);
     writer->write_series(sim, o);

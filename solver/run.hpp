@@ -42,6 +42,9 @@ struct RunOptions {
   // > 1: a ThreadGovernor (solver/threads.hpp) may change the thread count between 1 and this
   // while the run goes on, starting at the model's; the changes go to /meta thread_history.
   int adapt_threads = 0;
+  // Per division: its material as the scenario names it, and that material's macroscopic
+  // properties (/divisions/material, /divisions/properties; shown in the report).
+  std::vector<std::string> division_materials, division_properties;
   std::function<void(const std::string&)> thread_change;  // told of each change, e.g. for stderr
 };
 

@@ -67,6 +67,8 @@ constexpr DatasetDoc kDatasetDocs[] = {
     {"/meta/warnings", "1", "what mdem run warned of at the start, word for word"},
     {"/meta/facts", "1", "what the input built that the arrays do not say (reinforcement, deck cap, record)"},
     {"/divisions/name", "1", "member names; /particles/division and /bonds/division index into this list"},
+    {"/divisions/material", "1", "the material of each division as the scenario names it (key, material name, file)"},
+    {"/divisions/properties", "1", "the macroscopic properties of each division's material, as calibrated (E, f'c, f_t, G_f, rho)"},
     {"/supports/name", "1", "support groups; /particles/support g > 0 is /supports/name[g-1]"},
     {"/particles/radius", "m", "disc radius"},
     {"/particles/mass", "kg", "disc mass"},
@@ -307,6 +309,43 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   f.attr("/meta", "steps", int64_t{0});
 
   f.write_strings("/divisions/name", model.assembly.division_names);
+  // The micro-parameters each division ran with, after any adaptation to the packing, disc size
+  // and thickness (the model's, not the material file's).
+  f.group("/divisions/micro");
+  struct MicroField {
+    const char* name;
+    const char* units;
+    const char* description;
+    double Material::*field;
+  };
+  static constexpr MicroField kMicro[] = {
+      {"density", "kg/m^3", "bulk density rho of the medium", &Material::density},
+      {"packing_fraction", "1", "phi: discs get density rho/phi", &Material::packing_fraction},
+      {"kn_contact", "N/m", "element spring normal stiffness k_n,e", &Material::kn_contact},
+      {"ks_contact", "N/m", "element spring tangential stiffness k_s,e", &Material::ks_contact},
+      {"kn_pore", "N/m", "pore-spring normal stiffness k_n,p", &Material::kn_pore},
+      {"ks_pore", "N/m", "pore-spring tangential stiffness k_s,p", &Material::ks_pore},
+      {"alpha", "1", "bonding range alpha of eq. 3", &Material::alpha},
+      {"beta", "1", "critical strain beta of eq. 6 (tension onset)", &Material::beta},
+      {"cohesion", "N", "cohesion C of eq. 7", &Material::cohesion},
+      {"softening_opening", "m", "u_f: stretch at full separation of a softening pore-spring (0: brittle)",
+       &Material::softening_opening},
+      {"pore_friction", "1", "mu of eq. 7", &Material::pore_friction},
+      {"contact_friction", "1", "mu_c of the element springs", &Material::contact_friction},
+      {"dashpot_ratio", "1", "dashpots as a fraction of critical", &Material::dashpot_ratio},
+      {"bar_area", "m^2", "steel area of the bar line through the division's discs in the slice (0: plain)",
+       &Material::bar_area},
+      {"bar_yield", "Pa", "f_y of the bars", &Material::bar_yield},
+      {"bar_modulus", "Pa", "E_s of the bars", &Material::bar_modulus},
+  };
+  for (const MicroField& mf : kMicro) {
+    std::vector<double> v;
+    for (const Material& mat : model.materials) v.push_back(mat.*(mf.field));
+    const std::string path = std::string("/divisions/micro/") + mf.name;
+    f.write(path, v);
+    f.attr(path, "units", std::string(mf.units));
+    f.attr(path, "description", std::string(mf.description) + ", per division (as run)");
+  }
   if (!warnings.empty()) f.write_strings("/meta/warnings", warnings);
   if (!facts.empty()) f.write_strings("/meta/facts", facts);
   f.write_strings("/supports/name", model.assembly.support_names);
@@ -566,6 +605,19 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
     write_xdmf(w.final_path, xdmf.string());
   } catch (const std::exception& e) {  // run.h5 is whole; only the ParaView companion is missing
     w.warnings.push_back(e.what());
+  }
+}
+
+void RunWriter::materials(const std::vector<std::string>& names, const std::vector<std::string>& properties) {
+  h5::File& f = impl_->file;
+  for (const auto& [path, v] : {std::pair{"/divisions/material", &names}, std::pair{"/divisions/properties", &properties}}) {
+    if (v->empty()) continue;
+    f.write_strings(path, *v);
+    for (const DatasetDoc& doc : kDatasetDocs)
+      if (std::string(doc.path) == path) {
+        f.attr(path, "units", std::string(doc.units));
+        f.attr(path, "description", std::string(doc.description));
+      }
   }
 }
 

@@ -38,6 +38,9 @@ class RunWriter {
   // Meta attributes, flush, close, rename NAME.partial → NAME, write the XDMF file, and remove
   // NAME.checkpoint (NAME is now at least as far on).
   void finish(const Simulation& sim, const std::string& status, bool complete, double step_loop_seconds);
+  // /divisions/material and /divisions/properties: what each division's material is (its name
+  // and file) and its macroscopic properties as the input gave them, one line each (a new run).
+  void materials(const std::vector<std::string>& names, const std::vector<std::string>& properties);
   // A string attribute of /meta (e.g. thread_history), written now.
   void meta(const std::string& key, const std::string& value);
   // After an output failure: closes what it can and leaves NAME.partial and NAME.checkpoint as they are.
