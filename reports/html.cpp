@@ -228,12 +228,12 @@ std::string materials(const RunReport& r) {
   auto at = [](const std::vector<double>& v, std::size_t d) { return d < v.size() ? num(v[d]) : std::string("?"); };
   std::ostringstream o;
   o << "<table class=\"materials\"><tr><th>division</th><th>material</th><th>properties (as calibrated)</th>"
-       "<th>k<sub>n,p</sub> [N/m]</th><th>&beta;</th><th>C [N]</th><th>u<sub>f</sub> [m]</th><th>bars [mm&sup2;]</th></tr>";
+       "<th>k<sub>n,p</sub> [N/m]</th><th>&beta; &minus; 1</th><th>C [N]</th><th>u<sub>f</sub> [m]</th><th>bars [mm&sup2;]</th></tr>";
   for (std::size_t d = 0; d < f.division_count(); ++d) {
     o << "<tr><td>" << swatch(division_colour(d)) << esc(f.division_names()[d]) << "</td><td>"
       << esc(d < f.division_materials().size() ? f.division_materials()[d] : "?") << "</td><td>"
       << esc(d < f.division_properties().size() ? f.division_properties()[d] : "?") << "</td><td>" << at(kn, d)
-      << "</td><td>" << at(beta, d) << "</td><td>" << at(cohesion, d) << "</td><td>" << at(uf, d) << "</td><td>"
+      << "</td><td>" << (d < beta.size() ? num(beta[d] - 1.0) : std::string("?")) << "</td><td>" << at(cohesion, d) << "</td><td>" << at(uf, d) << "</td><td>"
       << (d < bars.size() ? num(bars[d] * 1e6) : std::string("?")) << "</td></tr>";
   }
   o << "</table>";
