@@ -112,6 +112,12 @@ static void check_counts(const Scenario& sc, const solver::Simulation& sim, bool
                   "write frames less often", kMaxFrames, frames, every, dt);
     throw InputError(frames_at + buf);
   }
+  const double rows = steps / std::max(1.0, std::round(std::min(sc.series_every, duration) / dt));
+  if (rows > kMaxSeriesRows) {
+    std::snprintf(buf, sizeof buf, "expected at most %.0e rows of time series in a run, got %.3g; sample the series "
+                  "less often", kMaxSeriesRows, rows);
+    throw InputError((sc.series_every_at.empty() ? std::string("output.series_every (default): ") : sc.series_every_at) + buf);
+  }
   if (sc.frames_every < dt) {
     std::snprintf(buf, sizeof buf, "%.3g s is shorter than dt = %.3g s: a frame is written every step (%.3g frames)",
                   sc.frames_every, dt, frames);

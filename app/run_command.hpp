@@ -31,6 +31,7 @@ struct RunArgs {
 // (a frame every step). Checkpoints: at least every kMinCheckpointSteps steps / seconds apart.
 inline constexpr double kMaxSteps = 1e10;
 inline constexpr double kMaxFrames = 1e5;
+inline constexpr double kMaxSeriesRows = 1e8;  // ≈ 17 GB of /series at 21 series of 8 bytes
 inline constexpr int64_t kMinCheckpointSteps = 100;
 inline constexpr double kMinCheckpointSeconds = 1.0;
 

@@ -922,7 +922,10 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
       sc.frames_every = v->quantity_positive(D::time);
       sc.frames_every_at = input_location(v->file(), v->line(), v->column(), v->path());
     }
-    if (auto v = out->optional("series_every")) sc.series_every = v->quantity_positive(D::time);
+    if (auto v = out->optional("series_every")) {
+      sc.series_every = v->quantity_positive(D::time);
+      sc.series_every_at = input_location(v->file(), v->line(), v->column(), v->path());
+    }
   }
   // Absent or `auto`: 0, which mdem run resolves to the usable cores, adapted while running
   // (solver/threads.hpp); a Simulation built from it directly runs on 1 thread.

@@ -20,7 +20,7 @@ struct Scenario {
   std::vector<std::string> facts;           // what the input built, printed and kept in /meta/facts (e.g. reinforcement)
   // "file:line:column: key: " of the keys whose sense is only known once Δt is (the step and
   // frame counts, run_command.cpp); "" for a key left at its default.
-  std::string duration_at, dt_at, frames_every_at;
+  std::string duration_at, dt_at, frames_every_at, series_every_at;
 };
 
 struct ScenarioOptions {
