@@ -80,6 +80,7 @@ std::string version_text() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mdem::h5::skip_library_teardown_at_exit();  // a file given up on (disk full) must not crash the exit
   CLI::App app{"mdem — Modified Distinct Element Method: how concrete structures crack and fail under earthquakes"};
   app.set_version_flag("-V,--version", version_text());
   app.require_subcommand(1);

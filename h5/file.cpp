@@ -529,4 +529,6 @@ std::string library_version() {
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(release);
 }
 
+void skip_library_teardown_at_exit() { H5dont_atexit(); }
+
 }  // namespace mdem::h5

@@ -39,6 +39,13 @@ bool is_hdf5(const std::string& path);
 // "1.10.8": the HDF5 library this build runs on (mdem --version).
 std::string library_version();
 
+// Tells HDF5 not to close what is still open when the process exits (H5dont_atexit). A file
+// whose flush failed (disk full inside a checkpoint copy's close) stays half-open in the library,
+// and HDF5 1.10's own clean-up at exit then crashes on it (SIGSEGV in H5F__close_cb) after the
+// run has already reported the failure and chosen its exit status. mdem closes every file it
+// finishes; what is left open at exit is a file it gave up on. Call before any other HDF5 call.
+void skip_library_teardown_at_exit();
+
 class File {
  public:
   enum class Mode { create, read, write };  // create truncates; write opens an existing file
