@@ -2,7 +2,12 @@
 #pragma once
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -32,5 +37,25 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+// The whole text of a file ("" if it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `env mdem args` with stdout and stderr into out.txt / err.txt of dir; the exit status (-1: killed).
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+inline CliRun run_cli(const ScratchDir& dir, const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(MDEM_BINARY) + " " + args + " > " + (dir / "out.txt").string() +
+                          " 2> " + (dir / "err.txt").string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir / "out.txt"), read_text(dir / "err.txt")};
+}
 
 }  // namespace mdem::test

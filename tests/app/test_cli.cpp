@@ -14,24 +14,8 @@ using namespace mdem;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Ran {
-  int status;
-  std::string out, err;
-};
-
-Ran mdem_cli(const test::ScratchDir& dir, const std::string& args) {
-  const std::string cmd = std::string(MDEM_BINARY) + " " + args + " > " + (dir / "out.txt").string() + " 2> " +
-                          (dir / "err.txt").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir / "out.txt"), read_text(dir / "err.txt")};
-}
+using Ran = test::CliRun;
+Ran mdem_cli(const test::ScratchDir& dir, const std::string& args) { return test::run_cli(dir, args); }
 
 }  // namespace
 

@@ -15,16 +15,7 @@
 
 using namespace mdem;
 
-namespace {
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
+using test::read_text;
 
 TEST(ReportMaterials, RunFileKeepsTheMaterialsAndTheReportShowsThem) {
   test::ScratchDir dir;

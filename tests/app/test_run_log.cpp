@@ -15,26 +15,18 @@ using namespace mdem;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int count_progress_lines(const std::string& text) {
   static const std::regex line(R"(step \d+/\d+ \(\d+\.\d%\), t = \S+/\S+ s, \S+ steps/s, ETA \d+:\d\d:\d\d, cracks \d+)");
   return static_cast<int>(std::distance(std::sregex_iterator(text.begin(), text.end(), line), std::sregex_iterator()));
 }
 
+using test::read_text;
+
 int run(const test::ScratchDir& dir, const std::string& args) {
   // Fig. 7's wall for 12 ms on one thread: 2–3 s of step loop on the 2-core machine, quiet.
   const std::string scenario = std::string(MDEM_SOURCE_DIR) + "/scenarios/paper/fig7-wall-random-sine.yaml";
-  const std::string cmd = std::string(MDEM_BINARY) + " run " + scenario + " --duration 0.012 --threads 1 -o " +
-                          (dir / "run.h5").string() + " " + args + " > " + (dir / "out.txt").string() + " 2> " +
-                          (dir / "err.txt").string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_cli(dir, "run " + scenario + " --duration 0.012 --threads 1 -o " + (dir / "run.h5").string() + " " + args)
+      .status;
 }
 
 }  // namespace

@@ -14,25 +14,10 @@ using namespace mdem;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Ran {
-  int status;
-  std::string out, err;
-};
-
+using Ran = test::CliRun;
 Ran run(const test::ScratchDir& dir, const std::string& env, const std::string& args) {
   const std::string scenario = std::string(MDEM_SOURCE_DIR) + "/scenarios/bench/specimen.yaml";
-  const std::string cmd = env + " " + std::string(MDEM_BINARY) + " run " + scenario + " --duration 0.0002 -q -o " +
-                          (dir / "run.h5").string() + " " + args + " > " + (dir / "out.txt").string() + " 2> " +
-                          (dir / "err.txt").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir / "out.txt"), read_text(dir / "err.txt")};
+  return test::run_cli(dir, "run " + scenario + " --duration 0.0002 -q -o " + (dir / "run.h5").string() + " " + args, env);
 }
 
 }  // namespace
