@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/units.hpp"
 #include "mdem/input_error.hpp"
 
 namespace mdem::app {
@@ -46,16 +47,14 @@ double parse_progress_every(const std::string& text) {
   const auto bad = [&] {
     return InputError("--progress-every: expected a wall time of at least 1 s (30s, 2min, 1h) or off, got \"" + text + "\"");
   };
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  const std::string unit = end ? std::string(end) : std::string();
-  double scale = 0.0;
-  if (unit == "s" || unit == "sec") scale = 1.0;
-  else if (unit == "min") scale = 60.0;
-  else if (unit == "h") scale = 3600.0;
-  if (end == text.c_str() || !(scale > 0.0) || !std::isfinite(value) || value * scale < 1.0 || value * scale > 1e7)
+  double seconds = 0.0;
+  try {
+    seconds = wall_seconds(text);
+  } catch (const UnitError&) {
     throw bad();
-  return value * scale;
+  }
+  if (!std::isfinite(seconds) || seconds < 1.0 || seconds > 1e7) throw bad();
+  return seconds;
 }
 
 // Forwards to the stream's own buffer and keeps a copy for the log.

@@ -18,6 +18,7 @@
 #include "app/output_path.hpp"
 #include "app/progress.hpp"
 #include "app/scenario.hpp"
+#include "app/units.hpp"
 #include "mdem/input_error.hpp"
 #include "solver/run.hpp"
 #include "solver/threads.hpp"
@@ -79,13 +80,14 @@ void parse_checkpoint_every(const std::string& text, int64_t* steps, double* sec
     *steps = static_cast<int64_t>(value);
     return;
   }
-  double scale = 0.0;
-  if (unit == "s" || unit == "sec") scale = 1.0;
-  else if (unit == "min") scale = 60.0;
-  else if (unit == "h") scale = 3600.0;
-  else throw bad();
-  if (value > 0.0 && value * scale < kMinCheckpointSeconds) throw too_often();
-  *seconds = value * scale;
+  double wall = 0.0;
+  try {
+    wall = wall_seconds(text);
+  } catch (const UnitError&) {
+    throw bad();
+  }
+  if (wall > 0.0 && wall < kMinCheckpointSeconds) throw too_often();
+  *seconds = wall;
 }
 
 static void check_counts(const Scenario& sc, const solver::Simulation& sim, bool duration_from_cli,

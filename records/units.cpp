@@ -39,6 +39,7 @@ constexpr std::array kUnits{
     Unit{"ms", Dimension::time, 1, 1000},
     Unit{"us", Dimension::time, 1, 1e6},
     Unit{"min", Dimension::time, 60, 1},
+    Unit{"h", Dimension::time, 3600, 1},
     Unit{"kg", Dimension::mass, 1, 1},
     Unit{"kg/m3", Dimension::density, 1, 1},
     Unit{"g/cm3", Dimension::density, 1000, 1},

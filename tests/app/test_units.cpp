@@ -134,7 +134,7 @@ TEST(Units, WrongDimensionNamesWhatWasExpected) {
   EXPECT_EQ(error_of("33 GPa", Dimension::length),
             "expected a length (m, cm, mm, um, km), got \"33 GPa\", which is a pressure");
   EXPECT_EQ(error_of("0.5 g", Dimension::time),
-            "expected a time (s, ms, us, min), got \"0.5 g\", which is an acceleration");
+            "expected a time (s, ms, us, min, h), got \"0.5 g\", which is an acceleration");
   EXPECT_EQ(error_of("5 mm", Dimension::dimensionless), "expected a plain number, got \"5 mm\", which is a length");
   EXPECT_EQ(error_of("2 Hz", Dimension::angle), "expected an angle (rad, deg), got \"2 Hz\", which is a frequency");
 }
