@@ -118,6 +118,18 @@ constexpr DatasetDoc kDatasetDocs[] = {
     {"/cracks/z", "m", "z of the pore-spring's midpoint when it cracked"},
 };
 
+// Puts a dataset's `units` and `description` on it: the one place run.h5's docs are attached.
+void attach_doc(h5::File& f, const std::string& path, const std::string& units, const std::string& description) {
+  f.attr(path, "units", units);
+  f.attr(path, "description", description);
+}
+
+// The same from kDatasetDocs, for a dataset listed there.
+void attach_doc(h5::File& f, const std::string& path) {
+  for (const DatasetDoc& doc : kDatasetDocs)
+    if (path == doc.path) attach_doc(f, path, doc.units, doc.description);
+}
+
 }  // namespace
 
 void copy_file(const std::string& from, const std::string& to, bool durable) {
@@ -343,8 +355,7 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
     for (const Material& mat : model.materials) v.push_back(mat.*(mf.field));
     const std::string path = std::string("/divisions/micro/") + mf.name;
     f.write(path, v);
-    f.attr(path, "units", std::string(mf.units));
-    f.attr(path, "description", std::string(mf.description) + ", per division (as run)");
+    attach_doc(f, path, mf.units, std::string(mf.description) + ", per division (as run)");
   }
   if (!warnings.empty()) f.write_strings("/meta/warnings", warnings);
   if (!facts.empty()) f.write_strings("/meta/facts", facts);
@@ -403,11 +414,8 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   w.series_rows.resize(kSeriesCount);
   const int64_t zero = 0;
   S[f_contact_offset].append(&zero, 1);
-  for (const DatasetDoc& doc : kDatasetDocs) {
-    if (!f.exists(doc.path)) continue;  // /meta/warnings and /meta/facts are optional
-    f.attr(doc.path, "units", std::string(doc.units));
-    f.attr(doc.path, "description", std::string(doc.description));
-  }
+  for (const DatasetDoc& doc : kDatasetDocs)
+    if (f.exists(doc.path)) attach_doc(f, doc.path, doc.units, doc.description);  // /meta/warnings, /meta/facts are optional
   f.flush();
 }
 
@@ -613,11 +621,7 @@ void RunWriter::materials(const std::vector<std::string>& names, const std::vect
   for (const auto& [path, v] : {std::pair{"/divisions/material", &names}, std::pair{"/divisions/properties", &properties}}) {
     if (v->empty()) continue;
     f.write_strings(path, *v);
-    for (const DatasetDoc& doc : kDatasetDocs)
-      if (std::string(doc.path) == path) {
-        f.attr(path, "units", std::string(doc.units));
-        f.attr(path, "description", std::string(doc.description));
-      }
+    attach_doc(f, path);
   }
 }
 
