@@ -66,8 +66,13 @@ void summary(std::ostream& o, const calibrate::Calibration& c, int threads, cons
     << rel(m.tensile_strength.mean, mix.tensile_strength) << (mix.tensile_from_eurocode ? "   (target: Eurocode 2 f_ctm)" : "")
     << "\n";
   if (mix.strain_at_peak > 0.0)
-    o << line("  strain at peak        %7.3f ‰     %7.3f ± %.3f ‰ (reported, not fitted)\n", mix.strain_at_peak * 1e3,
-              m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
+    o << line("  strain at peak        %7.3f ‰     %7.3f ± %.3f ‰", mix.strain_at_peak * 1e3, m.strain_at_peak.mean * 1e3,
+              m.strain_at_peak.std * 1e3)
+      << rel(m.strain_at_peak.mean, mix.strain_at_peak) << (mix.strain_at_peak_from_eurocode ? "   (target: Eurocode 2 eps_c1)" : "")
+      << (c.compression_peak_strain > 0.0 ? line("   (springs' compressive curve: eps_p %.3g ‰, k %.2f)", c.compression_peak_strain * 1e3,
+                                                 c.material.compression_shape)
+                                          : std::string("   (linear in compression)"))
+      << "\n";
   else
     o << line("  strain at peak              -       %7.3f ± %.3f ‰\n", m.strain_at_peak.mean * 1e3, m.strain_at_peak.std * 1e3);
   if (mix.fracture_energy > 0.0)

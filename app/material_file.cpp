@@ -107,7 +107,8 @@ MaterialProperties properties_of(const calibrate::Measured& m) {
 
 solver::Material read_micro(const Node& micro, bool all_required) {
   micro.allow_only({"density", "packing_fraction", "kn_contact", "ks_contact", "kn_pore", "ks_pore", "alpha", "beta",
-                    "cohesion", "softening_opening", "pore_friction", "contact_friction", "dashpot_ratio"});
+                    "cohesion", "softening_opening", "compression_peak_strain", "compression_shape", "pore_friction",
+                    "contact_friction", "dashpot_ratio"});
   solver::Material mat;
   // Keys a calibration always writes; inline materials may leave them at solver::Material's defaults.
   auto strength = [&](const char* key) -> std::optional<Node> {
@@ -124,6 +125,8 @@ solver::Material read_micro(const Node& micro, bool all_required) {
   if (auto v = strength("beta")) mat.beta = v->range(1.0, 10.0, true, false);
   if (auto v = strength("cohesion")) mat.cohesion = v->quantity_non_negative(D::force);
   if (auto v = micro.optional("softening_opening")) mat.softening_opening = v->quantity_non_negative(D::length);
+  if (auto v = micro.optional("compression_peak_strain")) mat.compression_peak_strain = v->range(0.0, 0.1, false, true);
+  if (auto v = micro.optional("compression_shape")) mat.compression_shape = v->range(1.0, 20.0, true, false);
   if (auto v = strength("pore_friction")) mat.pore_friction = v->non_negative();
   if (auto v = strength("contact_friction")) mat.contact_friction = v->non_negative();
   if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
@@ -224,7 +227,11 @@ void write_material_file(const std::string& path, const MaterialFile& m) {
       << "  alpha: " << num(x.alpha) << "\n"
       << "  beta: " << num(x.beta) << "\n"
       << "  cohesion: " << num(x.cohesion) << " N\n"
-      << "  softening_opening: " << num(x.softening_opening) << " m\n"
+      << "  softening_opening: " << num(x.softening_opening) << " m\n";
+  if (x.compression_peak_strain > 0.0)
+    out << "  compression_peak_strain: " << num(x.compression_peak_strain) << "\n"
+        << "  compression_shape: " << num(x.compression_shape) << "\n";
+  out
       << "  pore_friction: " << num(x.pore_friction) << "\n"
       << "  contact_friction: " << num(x.contact_friction) << "\n"
       << "  dashpot_ratio: " << num(x.dashpot_ratio) << "\n";

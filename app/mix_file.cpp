@@ -133,9 +133,18 @@ calibrate::Mix read_mix(const Node& root) {
     mix.fracture_energy = calibrate::fib_fracture_energy(mix.compressive_strength);
     mix.fracture_energy_from_fib = true;
   }
+  // ε_c1, fitted (docs/calibration.md, "Strain at peak"); EC2's when absent; `none`: not fitted.
   if (auto v = root.optional("strain_at_peak")) {
-    mix.strain_at_peak = v->quantity(D::dimensionless);
-    if (!(mix.strain_at_peak > 0.0 && mix.strain_at_peak < 0.1)) v->fail("expected a strain between 0 and 10%, e.g. `2.2 ‰`");
+    if (v->is_scalar() && v->text() == "none") {
+      mix.strain_at_peak = 0.0;
+    } else {
+      mix.strain_at_peak = v->quantity(D::dimensionless);
+      if (!(mix.strain_at_peak > 0.0 && mix.strain_at_peak < 0.1))
+        v->fail("expected a strain between 0 and 10%, e.g. `2.2 ‰`, or none");
+    }
+  } else if (mix.compressive_strength > 0.0) {
+    mix.strain_at_peak = calibrate::eurocode_strain_at_peak(mix.compressive_strength);
+    mix.strain_at_peak_from_eurocode = true;
   }
   if (auto g = root.optional("gravel")) read_gravel(*g, mix.specimen);
   if (auto s = root.optional("specimen")) {

@@ -830,6 +830,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     capm.beta = 1e9;        // never breaks by tension
     capm.cohesion = 1e30;   // nor by shear
     capm.softening_opening = 0.0;
+    capm.compression_peak_strain = 0.0;  // nor crushes
 
     const double heavier = (own + mass) / own;  // its springs stiffen with its mass: its own vibrations as fast as the concrete's
     capm.kn_pore *= heavier; capm.ks_pore *= heavier; capm.kn_contact *= heavier; capm.ks_contact *= heavier;

@@ -35,6 +35,14 @@ double eurocode_tensile_strength(double fc) {
   return 0.30 * std::pow(fck_mpa, 2.0 / 3.0) * 1e6;
 }
 
+double eurocode_strain_at_peak(double fc) {
+  return std::min(2.8, 0.7 * std::pow(std::max(0.0, fc / 1e6), 0.31)) * 1e-3;
+}
+
+double eurocode_curve_shape(double E, double eps_c1, double fc) {
+  return fc > 0.0 ? std::clamp(1.05 * E * eps_c1 / fc, 1.2, 5.0) : 2.0;
+}
+
 double fib_fracture_energy(double fc) { return 73.0 * std::pow(std::max(0.0, fc / 1e6), 0.18); }
 
 Stats stats(const std::vector<double>& v) {
@@ -152,6 +160,8 @@ struct Point {
   double strain_limit = 1e-4;
   double kappa = 1.0;        // C / (k_n,p (β − 1) d)
   double crack_factor = 1.0; // a of softening_opening (fracture energy)
+  double peak_strain = 0.0;  // ε_p of the pore-springs' compressive curve (0: linear), stage 6
+  double shape = 2.0;        // its k
 };
 
 // Strengths scaled to the target modulus (see the design note at the top).
@@ -221,6 +231,10 @@ class Calibrator {
   double crack_factor_ = 1.0;  // a, once tuned (stage 1b): every later point starts with it
   bool softening_ = false;     // the mix has a G_f target (softening pore-springs)
   void finish(const Point& final_point, const Evaluation& ev, const ElasticStage& st);
+  bool fits_strain_at_peak() const {
+    return options_.fit_strain_at_peak && mix_.strain_at_peak > 0.0 && !tension_only(mix_);
+  }
+  void fit_strain_at_peak(Point& p, Evaluation& ev);
 
   const Mix& mix_;
   const CalibrationOptions& options_;
@@ -266,7 +280,10 @@ solver::Material Calibrator::material_at(const Point& p) const {
   in.cohesion_ratio = p.kappa;
   in.alpha = p.alpha;
   in.crack_factor = p.crack_factor;
-  return material_from_elastic(in);
+  solver::Material m = material_from_elastic(in);
+  m.compression_peak_strain = p.peak_strain;
+  m.compression_shape = p.shape;
+  return m;
 }
 
 // Stage 1 at one bonding range: bond density, wave-speed stiffness, then elastic virtual tests
@@ -590,6 +607,102 @@ void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const P
   }
 }
 
+// Stage 6: the strain at peak. With E, f'c and f_t fitted and the pore-springs linear in
+// compression, the compression test peaks near f'c/E (about half of concrete's ε_c1): the
+// specimen splits before anything bends its curve. The compressive curve of the springs
+// (laws/pore_spring.hpp) bends it, and a larger cohesion ratio κ defers the shear failure that
+// ends it. The scale invariance of §7 still holds with the curve: the stiffness scale s
+// multiplies every stress (E, f'c, f_t) and leaves strains; a factor λ on β − 1 and on ε_p
+// together multiplies f'c, f_t and ε_c1 and leaves E. So two ratios, R1 = f'c/f_t and
+// R2 = E·ε_c1/f'c, depend only on the shape: κ, the curve's k and ρ = ε_p/(β − 1). ρ is held at
+// 10 (the springs' compressive peak strain ten times their tensile onset; the measured R2 hardly
+// moves between ρ = 7.5 and 16 on C30); (ln κ, ln k) follow Newton steps on (ln R1, ln R2) with a
+// Broyden-updated Jacobian (start: ∂ln R1/∂ln κ ≈ 0.44 from the probes of stage 2, ∂ln R1/∂ln k
+// ≈ −0.5, ∂ln R2/∂ln κ ≈ 0, ∂ln R2/∂ln k ≈ 0.8); s by E_target/E and λ by f_t,target/f_t* (f_t at
+// the target E) at every step. At most strain_at_peak_evaluations; the best trial is kept (the
+// largest error in tolerances, ε_c1's being strain_at_peak_tolerance); then G_f is measured again
+// and the crack factor retuned once if it is off.
+void Calibrator::fit_strain_at_peak(Point& p, Evaluation& ev) {
+  if (!fits_strain_at_peak()) return;
+  const double target = mix_.strain_at_peak;
+  say("strain at peak: target " + fmt("%.2f permil", target * 1e3) + ", measured " +
+      fmt("%.2f permil", ev.measured.strain_at_peak.mean * 1e3) + " with linear springs in compression");
+  if (std::abs(ev.measured.strain_at_peak.mean / target - 1.0) <= options_.strain_at_peak_tolerance) return;
+  const double R1t = mix_.compressive_strength / mix_.tensile_strength;
+  const double R2t = mix_.youngs_modulus * target / mix_.compressive_strength;
+  constexpr double kRho = 10.0;
+  double J[2][2] = {{0.44, -0.5}, {0.0, 0.8}};
+  Point q = p;
+  q.kappa = std::min(kKappaHigh, 2.0 * p.kappa);
+  q.shape = std::clamp(1.15 * eurocode_curve_shape(mix_.youngs_modulus, target, mix_.compressive_strength), 1.2, 8.0);
+  q.peak_strain = kRho * q.strain_limit;
+  Point best = p;
+  Evaluation best_ev = ev;
+  auto score = [&](const Measured& m) {
+    const double re = std::abs(m.strain_at_peak.mean / target - 1.0) / options_.strain_at_peak_tolerance;
+    return std::max(misfit(m), re);
+  };
+  double best_score = score(ev.measured);
+  double prev_y[2] = {0, 0}, prev_x[2] = {0, 0};
+  bool have_prev = false;
+  for (int it = 0; it < options_.strain_at_peak_evaluations; ++it) {
+    Evaluation e;
+    strength(q, &e);
+    const Measured& m = e.measured;
+    const double eps = m.strain_at_peak.mean, fc = m.compressive_strength.mean, ft = m.tensile_strength.mean,
+                 E = m.youngs_modulus.mean;
+    const double s = score(m);
+    say("  eps_p " + fmt("%.3g permil", q.peak_strain * 1e3) + ", k " + fmt("%.3g", q.shape) + ", kappa " +
+        fmt("%.3g", q.kappa) + ", beta-1 " + fmt("%.3g", q.strain_limit) + ", scale " + fmt("%.3g", q.scale) +
+        " -> strain at peak " + fmt("%.2f permil", eps * 1e3) + ", f'c " + mpa(fc) + ", f_t " + mpa(ft) + ", E " +
+        gpa(E) + "; f'c/f_t " + fmt("%.2f", fc / ft) + " (target " + fmt("%.2f", R1t) + "), E*eps/f'c " +
+        fmt("%.2f", E * eps / fc) + " (target " + fmt("%.2f", R2t) + ")");
+    if (s < best_score) {
+      best_score = s;
+      best = q;
+      best_ev = e;
+    }
+    if (s <= 1.0 || !(eps > 0.0 && fc > 0.0 && ft > 0.0 && E > 0.0)) break;
+    const double y[2] = {std::log(fc / ft), std::log(E * eps / fc)}, x[2] = {std::log(q.kappa), std::log(q.shape)};
+    if (have_prev) {  // Broyden: J += (Δy − J·Δx)·Δxᵀ/|Δx|²
+      const double dx[2] = {x[0] - prev_x[0], x[1] - prev_x[1]}, dy[2] = {y[0] - prev_y[0], y[1] - prev_y[1]};
+      const double n2 = dx[0] * dx[0] + dx[1] * dx[1];
+      if (n2 > 1e-6)
+        for (int r = 0; r < 2; ++r) {
+          const double miss = dy[r] - (J[r][0] * dx[0] + J[r][1] * dx[1]);
+          for (int c = 0; c < 2; ++c) J[r][c] += miss * dx[c] / n2;
+        }
+    }
+    prev_y[0] = y[0]; prev_y[1] = y[1]; prev_x[0] = x[0]; prev_x[1] = x[1];
+    have_prev = true;
+    const double r0 = std::log(R1t) - y[0], r1 = std::log(R2t) - y[1];
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    double dk = r0 / 0.44, dshape = r1 / 0.8;
+    if (std::abs(det) > 1e-3) {
+      dk = (r0 * J[1][1] - J[0][1] * r1) / det;
+      dshape = (J[0][0] * r1 - J[1][0] * r0) / det;
+    }
+    q.kappa = std::clamp(q.kappa * std::exp(std::clamp(dk, -0.5, 0.5)), kKappaLow, kKappaHigh);
+    q.shape = std::clamp(q.shape * std::exp(std::clamp(dshape, -0.4, 0.4)), 1.2, 8.0);
+    const double lambda = std::clamp(mix_.tensile_strength / (ft * mix_.youngs_modulus / E), 0.5, 2.0);
+    q.strain_limit *= lambda;
+    q.peak_strain = kRho * q.strain_limit;
+    q.scale *= std::clamp(mix_.youngs_modulus / E, 0.5, 2.0);
+  }
+  p = best;
+  ev = std::move(best_ev);
+  if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy || p.peak_strain == 0.0) return;
+  std::optional<Stats> G = fracture_energy_at(p, 0);
+  if (G && std::abs(G->mean / mix_.fracture_energy - 1.0) > options_.fracture_energy_tolerance) {
+    tune_crack_factor(p);
+    Evaluation e;
+    strength(p, &e);
+    ev = std::move(e);
+    G = fracture_energy_at(p, 0);
+  }
+  if (G) ev.measured.fracture_energy = *G;
+}
+
 // Tension only (steel): κ high (bonds break in tension), β − 1 and the scale by fixed-point
 // iteration on f_t and E.
 void Calibrator::fit_tension_only(const Point& start, Point& final_point, Evaluation& ev) {
@@ -624,6 +737,7 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
   out_.strain_limit = final_point.strain_limit;
   out_.cohesion_ratio = final_point.kappa;
   out_.crack_factor = final_point.crack_factor;
+  out_.compression_peak_strain = final_point.peak_strain;
   out_.elastic = st;
   out_.elastic.stiffness_scale = final_point.scale;
   out_.tests = ev.tests;
@@ -683,6 +797,14 @@ void Calibrator::finish(const Point& final_point, const Evaluation& ev, const El
     out_.note = o.str();
   }
   if (!rate_note.empty()) out_.note += (out_.note.empty() ? "" : "; ") + rate_note;
+  if (fits_strain_at_peak()) {
+    const double eE = out_.measured.strain_at_peak.mean / mix_.strain_at_peak - 1.0;
+    if (!(std::abs(eE) <= options_.strain_at_peak_tolerance)) {
+      out_.reached = false;
+      out_.note += (out_.note.empty() ? "" : "; ") + ("strain at peak " + fmt("%.2f permil", out_.measured.strain_at_peak.mean * 1e3) +
+                   " (" + pct(eE) + ") is outside its tolerance");
+    }
+  }
   const Stats& G = out_.measured.fracture_energy;
   if (mix_.fracture_energy > 0.0 && options_.fit_fracture_energy) {
     const double eG = G.mean > 0.0 ? G.mean / mix_.fracture_energy - 1.0 : -1.0;
@@ -721,6 +843,7 @@ Calibration Calibrator::run() {
     Probe lo, hi;
     choose_alpha(start, stage, lo, hi);
     fit_with_fracture_energy(start, lo, hi, final_point, ev);
+    fit_strain_at_peak(final_point, ev);
   }
   finish(final_point, ev, stage);
   out_.evaluations = evaluations_;
@@ -736,7 +859,10 @@ Evaluation evaluate(const std::vector<LabSpecimen>& specimens, const solver::Mat
                     const CalibrationOptions& options, double rate_factor) {
   const SheetElasticity sheet = target_sheet(mix);
   const double vbar = std::sqrt(sheet.youngs_modulus / mix.density);
-  const double eps_c = mix.compressive_strength / sheet.youngs_modulus;
+  // Springs with a compressive curve peak near the mix's ε_c1, not at f'c/E: the rate follows it.
+  const double eps_c = material.compression_peak_strain > 0.0
+                           ? std::max(mix.compressive_strength / sheet.youngs_modulus, mix.strain_at_peak)
+                           : mix.compressive_strength / sheet.youngs_modulus;
   const double eps_t = mix.tensile_strength / sheet.youngs_modulus;
   const bool t_only = tension_only(mix);
   const auto n = static_cast<int64_t>(specimens.size());

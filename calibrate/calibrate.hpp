@@ -33,7 +33,10 @@ struct Mix {
   double compressive_strength = 0.0;  // f'c [Pa]; 0: tension only (steel: f_t is the yield strength)
   double tensile_strength = 0.0;      // f_t [Pa]
   bool tensile_from_eurocode = false; // f_t was defaulted to f_ctm = 0.30·(f'c − 8 MPa)^(2/3)
-  double strain_at_peak = 0.0;        // optional target (reported against, not fitted) [-]
+  // ε_c1 [-], fitted with the pore-springs' compressive curve (docs/calibration.md, "Strain at
+  // peak"); 0: not fitted (linear in compression). mix.yaml defaults it to EC2's 0.7·f_cm^0.31 ‰.
+  double strain_at_peak = 0.0;
+  bool strain_at_peak_from_eurocode = false;
   // G_f [J/m²] of the softening pore-springs (0: the paper's one-step break); fitted to the
   // tension test's tail. fib Model Code 2010 when the mix does not give it.
   double fracture_energy = 0.0;
@@ -60,6 +63,13 @@ double fib_fracture_energy(double compressive_strength);
 // f_ctm = 0.30·f_ck^(2/3) with f_ck = f_cm − 8 MPa (classes up to C50/60) [Pa].
 double eurocode_tensile_strength(double compressive_strength);
 
+// Eurocode 2 table 3.1 strain at peak stress: ε_c1 = 0.7·f_cm^0.31 ‰ (f_cm in MPa), at most 2.8 ‰.
+double eurocode_strain_at_peak(double compressive_strength);
+
+// k of Sargin's curve, EC2 eq. 3.14: k = 1.05·E·ε_c1/f_cm, kept within [1.2, 5] (the shape the
+// calibration gives the pore-springs' compressive curve, Material::compression_shape).
+double eurocode_curve_shape(double youngs_modulus, double strain_at_peak, double compressive_strength);
+
 struct CalibrationOptions {
   int threads = 1;                   // virtual tests in parallel (results do not depend on it)
   double strength_tolerance = 0.03;  // f'c and f_t within 3% of the target
@@ -76,6 +86,12 @@ struct CalibrationOptions {
   // this tolerance (up to 3 rounds of tail tests); off: u_f from G_f with factor 1, not measured.
   bool fit_fracture_energy = true;
   double fracture_energy_tolerance = 0.10;
+  // Fit the compressive curve of the pore-springs (ε_p, Material::compression_peak_strain) and κ
+  // so that the compression test peaks at the mix's strain_at_peak within this tolerance, with
+  // f'c, f_t and E kept within theirs (stage 6); off: linear in compression, ε_c1 reported only.
+  bool fit_strain_at_peak = true;
+  double strain_at_peak_tolerance = 0.10;
+  int strain_at_peak_evaluations = 10;  // budget of stage 6
   double start_cohesion_ratio = 0.0; // NLopt's start for κ; 0: interpolated between the probes
   std::function<void(const std::string&)> progress;  // one line per stage / evaluation
   // Finished virtual tests are journalled here and recalled on a rerun (journal.hpp); may be null.
@@ -126,6 +142,7 @@ struct Calibration {
   double strain_limit = 0.0;        // β − 1
   double cohesion_ratio = 0.0;      // C / (k_n,p (β − 1) d)
   double crack_factor = 1.0;        // a of calibrate::softening_opening
+  double compression_peak_strain = 0.0;  // ε_p of the pore-springs' compressive curve (0: linear)
   ElasticStage elastic;
   std::vector<RatioRange> ratio_ranges;
   Measured measured;

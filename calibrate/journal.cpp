@@ -155,7 +155,8 @@ uint64_t LabJournal::key(const LabSpecimen& s, const solver::Material& m, LabTes
   h.value(a.thickness); h.array(a.x); h.array(a.z); h.array(a.radius); h.array(a.division); h.array(a.support);
   h.value(s.width); h.value(s.height);
   for (double v : {m.density, m.packing_fraction, m.kn_contact, m.ks_contact, m.kn_pore, m.ks_pore, m.alpha, m.beta,
-                   m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening})
+                   m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening,
+                   m.compression_peak_strain, m.compression_shape})
     h.value(v);
   h.value(kind);
   for (double v : {ls.strain_rate, ls.sample_strain, ls.max_strain, ls.stop_fraction, ls.stop_strain, ls.dashpot_ratio,

@@ -10,6 +10,7 @@ poisson_ratio: 0.15
 density: 1800 kg/m3
 compressive_strength: 8 MPa
 tensile_strength: 0.5 MPa
+strain_at_peak: none        # EC2's ε_c1 is concrete's: masonry keeps linear springs in compression
 gravel: {packing: triangular, diameter: 60 mm}
 specimen: {width: 780 mm, height: 1560 mm, thickness: 100 mm}
 seeds: [1]

@@ -205,7 +205,7 @@ uint64_t model_fingerprint(const Model& model) {
   for (const Joint& j : a.joints) { h.value(j.a); h.value(j.b); h.value(j.kind); }
   for (const Material& m : model.materials) {
     for (double v : {m.density, m.packing_fraction, m.kn_contact, m.ks_contact, m.kn_pore, m.ks_pore, m.alpha, m.beta,
-                     m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening, m.bar_area, m.bar_inertia,
+                     m.cohesion, m.pore_friction, m.contact_friction, m.dashpot_ratio, m.softening_opening, m.compression_peak_strain, m.compression_shape, m.bar_area, m.bar_inertia,
                      m.bar_modulus, m.bar_yield, m.bar_hardening, m.bar_rupture_strain, m.cap ? 1.0 : 0.0})
       h.value(v);
   }

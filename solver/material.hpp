@@ -18,6 +18,12 @@ struct Material {
   // u_f: stretch at which a softening pore-spring is fully separated [m]; 0: the paper's one-step
   // break. Set from the fracture energy G_f by the calibration (solver/laws/pore_spring.hpp).
   double softening_opening = 0.0;
+  // Pre-peak non-linearity in compression (laws/pore_spring.hpp, pore_spring_compression): the
+  // spring strain ε_p at which a compressed pore-spring's force peaks, on Sargin's curve with
+  // shape k (EC2 eq. 3.14 written for one spring); 0: linear in compression (the paper's law).
+  // Set by the calibration from the mix's strain at peak ε_c1.
+  double compression_peak_strain = 0.0;
+  double compression_shape = 2.0;  // k > 1 of that curve: its initial tangent over its secant at the peak
   double pore_friction = 0.5;       // μ of eq. 7, also friction of cracked pore-springs
   double contact_friction = 0.5;    // μ_c: Coulomb limit of element springs |F_t| ≤ μ_c·F_n
   double dashpot_ratio = 0.0;       // relative-velocity dashpots as a fraction of critical, per spring

@@ -34,6 +34,10 @@ PairTable make_pair_table(const std::vector<Material>& materials, const std::vec
       p.dashpot_ratio = std::max(ma.dashpot_ratio, mb.dashpot_ratio);
       p.alpha = std::min(ma.alpha, mb.alpha);
       p.softening_opening = std::min(ma.softening_opening, mb.softening_opening);
+      // The weaker in compression: the smaller peak strain (a linear material, 0, makes the pair linear).
+      const bool a_weaker = ma.compression_peak_strain <= mb.compression_peak_strain;
+      p.compression_peak_strain = a_weaker ? ma.compression_peak_strain : mb.compression_peak_strain;
+      p.compression_shape = a_weaker ? ma.compression_shape : mb.compression_shape;
       // A bar runs between two discs of its own division (or into the ground that anchors it):
       // a joint between a bar's division and plain concrete has none (min of the areas).
       p.bar_area = std::min(ma.bar_area, mb.bar_area);

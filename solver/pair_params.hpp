@@ -8,13 +8,14 @@
 
 namespace mdem::solver {
 
-// 144 bytes; the table has D² rows, D = number of divisions (a handful).
+// 160 bytes; the table has D² rows, D = number of divisions (a handful).
 struct PairParams {
   double kn_pore, ks_pore, kn_contact, ks_contact;
   double beta, cohesion, pore_friction, contact_friction;
   double dashpot_ratio;
   double alpha;  // bonding range of eq. 3 for this pair
   double softening_opening;  // u_f: stretch at full separation of a softening pore-spring [m] (laws/pore_spring.hpp)
+  double compression_peak_strain, compression_shape;  // ε_p (0: linear) and k of the compressive curve
   // Steel bar in parallel with the pore-spring (laws/steel_bar.hpp); bar_area 0: none.
   double bar_area, bar_inertia, bar_modulus, bar_yield, bar_hardening, bar_rupture_strain;
   bool bonded;  // pore-springs may form across this pair (same division or a bonded joint)

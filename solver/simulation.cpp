@@ -775,7 +775,7 @@ Observables Simulation::observe() const {
     const PairParams& p = s.table.rows[row];
     const auto k = static_cast<std::size_t>(bond);
     const double stretch = s.bond_distance(i, j) - s.b.rest_length[k];
-    se += laws::pore_spring_stored_energy(p, stretch, s.bond_spring(bond, i, j, row).normal, s.b.shear_force[k]);
+    se += laws::pore_spring_stored_energy(p, stretch, s.b.rest_length[k], s.bond_spring(bond, i, j, row).normal, s.b.shear_force[k]);
     if (p.bar_area > 0.0) se += laws::bar_stored_energy(p, s.b.rest_length[k], s.bond_bar_force(bond, i, j, row), s.b.bar_shear[k]);
     fw += laws::pore_spring_fracture_work(p, s.b.rest_length[k], s.b.softening[k]);
   });

@@ -6,7 +6,8 @@
 namespace mdem {
 
 // 1: the paper's one-step pore-spring break; 2: softening pore-springs regularised by G_f; 3: the
-// shear of a pair acts at the middle of the gap (laws/relative_motion.hpp), steel bars (laws/steel_bar.hpp).
-inline constexpr int kPhysicsVersion = 3;
+// shear of a pair acts at the middle of the gap (laws/relative_motion.hpp), steel bars (laws/steel_bar.hpp);
+// 4: pre-peak non-linearity of pore-springs in compression (laws/pore_spring.hpp), ε_c1 fitted.
+inline constexpr int kPhysicsVersion = 4;
 
 }  // namespace mdem

@@ -20,6 +20,18 @@
 // while open is a tension crack). Compression only after that, its shear bounded by friction. A spring whose u_f ≤ u₀ (no softening_opening, or too long for its
 // fracture energy: snap-back) breaks in one step exactly as the paper's law.
 //
+// In compression the spring is linear (the paper's) unless the material gives it a peak strain
+// ε_p (PairParams::compression_peak_strain): then its force follows Sargin's curve, the shape of
+// EC2 eq. 3.14 (EN 1992-1-1 §3.1.5), written for one spring of rest length L compressed by the
+// strain e = −(D − L)/L, η = e/ε_p:
+//   F = −k_n,p·L·(ε_p/k)·(k·η − η²)/(1 + (k − 2)·η)   for η ≤ 1,   F = −k_n,p·L·ε_p/k beyond,
+// initial tangent k_n,p (the elastic stiffness is unchanged), tangent 0 at the peak force
+// k_n,p·L·ε_p/k, then a plateau. It is non-linear elastic (it unloads along the same curve, so it
+// dissipates nothing; pore_spring_stored_energy integrates it): what it adds is the micro-cracking
+// that bends concrete's curve before the peak, so that the strain at peak, ε_c1, becomes a fitted
+// target (calibrate: docs/calibration.md, "Strain at peak"). It acts on intact springs and across
+// closed cracks alike.
+//
 // pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
 // friction bound: the force the integrator applies. pore_spring_fracture_work() is what a spring
 // has dissipated by cracking. The force pass and every output that reports a pore-spring force
@@ -48,6 +60,34 @@ struct PoreSpringResult {
 inline double onset_stretch(const PairParams& p, double rest) { return (p.beta - 1.0) * rest; }
 inline bool softens(const PairParams& p, double rest) { return p.softening_opening > onset_stretch(p, rest); }
 
+// Normal force of a compressed spring (stretch = D − L < 0; negative, pushing the discs apart):
+// linear, or Sargin's curve when p.compression_peak_strain > 0 (see the top of this file).
+inline double sargin(double k, double eta) { return (k * eta - eta * eta) / (1.0 + (k - 2.0) * eta); }
+inline double pore_spring_compression(const PairParams& p, double stretch, double rest) {
+  const double ep = p.compression_peak_strain;
+  if (!(ep > 0.0) || !(rest > 0.0)) return p.kn_pore * stretch;
+  const double k = p.compression_shape;
+  const double eta = std::min(-stretch / (rest * ep), 1.0);  // the plateau beyond the peak
+  return -p.kn_pore * rest * (ep / k) * sargin(k, eta);
+}
+
+// Work done compressing a spring from its rest length to stretch < 0: ∫|F| d|s|, in closed form
+// (Sargin's curve is Aη + B − B/(1 + aη) with a = k − 2, A = −1/a, B = (k·a + 1)/a²).
+inline double pore_spring_compression_energy(const PairParams& p, double stretch, double rest) {
+  const double ep = p.compression_peak_strain;
+  if (!(ep > 0.0) || !(rest > 0.0)) return 0.5 * p.kn_pore * stretch * stretch;
+  const double k = p.compression_shape, a = k - 2.0;
+  const double eta = -stretch / (rest * ep), x = std::min(eta, 1.0);
+  double integral;  // ∫₀ˣ sargin(k, η) dη
+  if (std::abs(a) < 1e-6) integral = x * x - x * x * x / 3.0;  // k = 2: the parabola 2η − η²
+  else {
+    const double A = -1.0 / a, B = (k * a + 1.0) / (a * a);
+    integral = 0.5 * A * x * x + B * x - B / a * std::log1p(a * x);
+  }
+  if (eta > 1.0) integral += eta - 1.0;  // the plateau, sargin = 1
+  return p.kn_pore * rest * rest * ep * ep / k * integral;
+}
+
 // distance: D_ij(t); rest: L_ij; shear_increment: k_s,p·(tangential slip this step);
 // shear, state, softening: the spring's history. Pure function: no globals, easy to test alone.
 inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
@@ -55,12 +95,12 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
   const double stretch = distance - rest;
   if (state != BondState::intact) {  // state 2: compression only, shear limited by friction
     if (stretch >= 0.0) return {0.0, 0.0, state, 1.0};
-    const double normal = p.kn_pore * stretch;
+    const double normal = pore_spring_compression(p, stretch, rest);
     return {normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-normal)), state, 1.0};
   }
   double fs = shear + shear_increment;
   if (!softens(p, rest)) {  // the paper's one-step break
-    const double normal = p.kn_pore * stretch;
+    const double normal = stretch < 0.0 ? pore_spring_compression(p, stretch, rest) : p.kn_pore * stretch;
     if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0};  // eq. 6
     const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * (-normal));      // eq. 7
     if (std::abs(fs) > tau_c) return {normal, std::copysign(tau_c, fs), BondState::cracked_shear, 1.0};
@@ -73,7 +113,7 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
     xi = (stretch - u0) / (uf - u0);
     if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0};
   }
-  double normal = p.kn_pore * stretch;
+  double normal = stretch < 0.0 ? pore_spring_compression(p, stretch, rest) : p.kn_pore * stretch;
   if (xi > 0.0 && stretch > 0.0) normal *= u0 * (1.0 - xi) / (u0 + xi * (uf - u0));  // secant to the origin
   // Shear: eq. 7 with the cohesion that is left; the slip beyond it softens the spring.
   const double compression = -normal;  // eq. 7's F_n: tension lowers the bound
@@ -96,10 +136,12 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
   return {normal, fs, BondState::intact, xi};
 }
 
-// Elastic energy a spring holds: ½·F_n·(D − L) (secant, so exact on the softening branch too) plus
-// F_s²/(2·k_s,p).
-inline double pore_spring_stored_energy(const PairParams& p, double stretch, double normal, double shear) {
-  return 0.5 * normal * stretch + (p.ks_pore > 0.0 ? 0.5 * shear * shear / p.ks_pore : 0.0);
+// Elastic energy a spring holds: in tension ½·F_n·(D − L) (secant, so exact on the softening
+// branch too), in compression the work along its compressive curve (pore_spring_compression_energy),
+// plus F_s²/(2·k_s,p).
+inline double pore_spring_stored_energy(const PairParams& p, double stretch, double rest, double normal, double shear) {
+  const double axial = stretch < 0.0 ? pore_spring_compression_energy(p, stretch, rest) : 0.5 * normal * stretch;
+  return axial + (p.ks_pore > 0.0 ? 0.5 * shear * shear / p.ks_pore : 0.0);
 }
 
 // Energy a spring of rest length L has dissipated by cracking at softening ξ: ξ·W_f with

@@ -31,6 +31,8 @@ ma::MaterialFile sample() {
   m.micro.pore_friction = 0.5;
   m.micro.contact_friction = 0.5;
   m.micro.dashpot_ratio = 0.5;
+  m.micro.compression_peak_strain = 7.25e-4;
+  m.micro.compression_shape = 2.9;
   m.thickness = 0.1;
   m.mean_diameter = 0.0075;
   m.min_diameter = 0.005;
@@ -91,6 +93,8 @@ TEST(MaterialFile, RoundTripKeepsEveryField) {
   EXPECT_NEAR(r.micro.beta, m.micro.beta, 1e-9);
   EXPECT_NEAR(r.micro.cohesion, m.micro.cohesion, 1e-6);
   EXPECT_DOUBLE_EQ(r.micro.dashpot_ratio, 0.5);
+  EXPECT_DOUBLE_EQ(r.micro.compression_peak_strain, 7.25e-4);  // the compressive curve (laws/pore_spring.hpp)
+  EXPECT_DOUBLE_EQ(r.micro.compression_shape, 2.9);
   EXPECT_DOUBLE_EQ(r.thickness, 0.1);
   EXPECT_DOUBLE_EQ(r.mean_diameter, 0.0075);
   EXPECT_EQ(r.packing, "random");
@@ -199,7 +203,8 @@ TEST(CalibrateCommand, WritesMaterialAndCurves) {
   // with softening springs on these ~100-disc specimens), which is not a target.
   EXPECT_EQ(!m.fit->reached, m.fit->note.find("not met") != std::string::npos ||
                                  m.fit->note.find("out of reach") != std::string::npos ||
-                                 m.fit->note.find("G_f") != std::string::npos)
+                                 m.fit->note.find("G_f") != std::string::npos ||
+                                 m.fit->note.find("strain at peak") != std::string::npos)
       << m.fit->note;
   // The pore share w = k_pore/(k_pore + k_contact) of the mix (0.8 by default) is what the file holds.
   EXPECT_NEAR(m.micro.kn_pore / (m.micro.kn_pore + m.micro.kn_contact), 0.8, 1e-6);

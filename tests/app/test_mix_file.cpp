@@ -84,6 +84,17 @@ TEST(MixFile, DefaultsTensileStrengthToEurocode) {
   EXPECT_NE(error_of(high).find("give tensile_strength"), std::string::npos) << error_of(high);
 }
 
+TEST(MixFile, DefaultsStrainAtPeakToEurocodeAndNoneLeavesItUnfitted) {
+  // EC2 table 3.1: ε_c1 = 0.7·f_cm^0.31 ‰; 30 MPa → 0.7·30^0.31 = 2.0091 ‰ (kC30 gives none).
+  const mdem::calibrate::Mix m = ma::parse_mix(kC30, "mix.yaml");
+  EXPECT_TRUE(m.strain_at_peak_from_eurocode);
+  EXPECT_NEAR(m.strain_at_peak * 1e3, 2.0091, 1e-4);
+  const mdem::calibrate::Mix none = ma::parse_mix(std::string(kC30) + "strain_at_peak: none\n", "mix.yaml");
+  EXPECT_EQ(none.strain_at_peak, 0.0);
+  EXPECT_FALSE(none.strain_at_peak_from_eurocode);
+  EXPECT_NE(error_of(std::string(kC30) + "strain_at_peak: lots\n").find("strain_at_peak"), std::string::npos);
+}
+
 TEST(MixFile, ReadsGradingSeedsCountModelAndSteel) {
   const std::string text = replaced(replaced(kC30, "gravel: {min_diameter: 5 mm, max_diameter: 10 mm}",
                                              "gravel:\n  grading:\n    - {diameter: 4 mm, passing: 0}\n"

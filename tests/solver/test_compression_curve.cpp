@@ -1,0 +1,136 @@
+// The pore-springs' compressive curve (solver/laws/pore_spring.hpp, docs/method.md "Compressive
+// curve"), watched in the motion the integrator produces: a pair pushed together at a constant
+// speed follows Sargin's curve (EC2 eq. 3.14 written for one spring) to its peak and the
+// plateau after it; two discs thrown at each other turn where the work of that curve has taken
+// their kinetic energy, and the strain energy the run reports is that work. The expected values
+// are written here from EC2's formula, σ/f = (k·η − η²)/(1 + (k − 2)·η), not by calling the law.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/laws/pore_spring.hpp"
+#include "solver/simulation.hpp"
+#include "test_models.hpp"
+
+using namespace mdem;
+
+namespace {
+
+// EC2 eq. 3.14 with f = 1: the spring's force over its peak force at η = e/ε_p ≤ 1, 1 beyond.
+double ec2_shape(double k, double eta) { return eta >= 1.0 ? 1.0 : (k * eta - eta * eta) / (1.0 + (k - 2.0) * eta); }
+
+// The work of that curve from 0 to stretch s (compression: s > 0 here), by the midpoint rule.
+double ec2_work(double kn, double L, double ep, double k, double s) {
+  const int n = 200000;
+  double w = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double si = (i + 0.5) * s / n;
+    w += kn * L * ep / k * ec2_shape(k, si / (L * ep)) * s / n;
+  }
+  return w;
+}
+
+solver::Material curved_material(double kn, double ep, double k) {
+  solver::Material m = fixtures::stiff_material(kn, 0.0);
+  m.kn_contact = 0.0;  // the pore-spring alone
+  m.ks_contact = 0.0;
+  m.compression_peak_strain = ep;
+  m.compression_shape = k;
+  return m;
+}
+
+double bond_force(const solver::Simulation& sim) {
+  std::vector<double> f;
+  sim.bond_normal_forces(f);
+  return f.at(0);
+}
+
+}  // namespace
+
+// Pushed at 1e-3 m/s (1e-9 m a step: 1e-4 of the peak stretch), the spring's force is the curve's
+// at every step, to the peak k_n,p·L·ε_p/k at e = ε_p and flat after it; a linear spring (the
+// paper's) would be 2.5× the peak force at e = ε_p, a curve of another shape k misses by > 3%.
+TEST(CompressionCurve, PushedPairFollowsSarginsCurveToThePlateau) {
+  const double r = 0.005, kn = 1e7, ep = 1e-3, k = 2.5, v = 1e-3;
+  solver::Material mat = curved_material(kn, ep, k);
+  mat.alpha = 1.2;
+  solver::Model model = fixtures::two_discs(r, 2.2 * r, mat, mat, true);
+  auto& a = model.assembly;
+  a.support[0] = a.support_index("anchor");
+  a.support[1] = a.support_index("push");
+  model.loads.supports = {{}, {solver::SupportMotion::Kind::constant_velocity, -v, 0.0}};
+  model.settings.dt = 1e-6;
+  solver::Simulation sim(std::move(model));
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  const double L = sim.bonds().rest_length[0];
+  ASSERT_NEAR(L, 2.2 * r, 1e-12);
+  const double peak = kn * L * ep / k;
+  double worst = 0.0, at_peak = 0.0;
+  while (sim.steps() < 16500) {  // to e = 1.5·ε_p
+    ASSERT_TRUE(sim.step());
+    const double s = L - (sim.discs().kin[1].x - sim.discs().kin[0].x);  // compression > 0
+    const double f = -bond_force(sim);
+    worst = std::max(worst, std::abs(f - peak * ec2_shape(k, s / (L * ep))) / peak);
+    if (std::abs(s / (L * ep) - 1.0) < 1e-4) at_peak = f;
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(at_peak / peak, 1.0, 1e-6);
+  EXPECT_EQ(sim.cracks().size(), 0u);
+}
+
+// Two free discs thrown at each other at v0 on one curved spring (no dashpot, no damping): they
+// turn where the curve's work equals ½·m_red·v0² (into the plateau here), the strain energy the
+// run reports there is that work, and they fly apart at v0 again (the curve is elastic). A law
+// whose stored energy were ½·F·s (the secant) would report 10–20% less at the turn.
+TEST(CompressionCurve, ThrownDiscsTurnWhereTheCurvesWorkTookTheirEnergy) {
+  const double r = 0.005, kn = 1e7, ep = 1e-3, k = 2.0;
+  for (const double shape : {1.5, k, 3.0}) {  // the closed form's three cases: k − 2 < 0, = 0, > 0
+    solver::Material mat = curved_material(kn, ep, shape);
+    mat.alpha = 1.2;
+    solver::Model model = fixtures::two_discs(r, 2.2 * r, mat, mat, true);
+    const double m = mat.density * std::acos(-1.0) * r * r * 0.1, mred = 0.5 * m;
+    const double L = 2.2 * r;
+    const double w_peak = ec2_work(kn, L, ep, shape, L * ep);
+    const double v0 = std::sqrt(2.0 * 1.3 * w_peak / mred);  // 1.3× the work to the peak: into the plateau
+    model.settings.dt = 2e-3 / std::sqrt(kn / mred);
+    solver::Simulation sim(std::move(model));
+    auto& d = const_cast<solver::Discs&>(sim.discs());
+    d.kin[0].vx = 0.5 * v0;
+    d.kin[1].vx = -0.5 * v0;
+    double smax = 0.0, strain_at_turn = 0.0;
+    bool turned = false;
+    while (sim.steps() < 200000) {
+      ASSERT_TRUE(sim.step());
+      const double s = L - (d.kin[1].x - d.kin[0].x);
+      if (s > smax) {
+        smax = s;
+        strain_at_turn = sim.observe().strain_energy;
+      }
+      if (d.kin[1].vx - d.kin[0].vx > 0.0 && s < 0.0) { turned = true; break; }
+    }
+    ASSERT_TRUE(turned) << "k " << shape;
+    const double e0 = 0.5 * mred * v0 * v0;
+    EXPECT_NEAR(ec2_work(kn, L, ep, shape, smax) / e0, 1.0, 2e-3) << "k " << shape;  // one step moves s by ~1e-3·smax
+    EXPECT_NEAR(strain_at_turn / e0, 1.0, 2e-3) << "k " << shape;
+    EXPECT_NEAR((d.kin[1].vx - d.kin[0].vx) / v0, 1.0, 1e-3) << "k " << shape;
+  }
+}
+
+// The law's own closed-form work against the midpoint rule, on both sides of the peak.
+TEST(CompressionCurve, StoredEnergyIsTheIntegralOfTheForce) {
+  solver::PairParams p{};
+  p.kn_pore = 1e7;
+  p.compression_peak_strain = 2e-3;
+  const double L = 0.01;
+  for (const double k : {1.2, 2.0, 2.0 + 1e-7, 2.6, 5.0}) {
+    p.compression_shape = k;
+    for (const double eta : {0.1, 0.7, 1.0, 1.8}) {
+      const double s = eta * L * p.compression_peak_strain;
+      EXPECT_NEAR(solver::laws::pore_spring_compression_energy(p, -s, L) / ec2_work(p.kn_pore, L, 2e-3, k, s), 1.0, 1e-6)
+          << "k " << k << " eta " << eta;
+    }
+  }
+  p.compression_peak_strain = 0.0;  // linear: ½·k·s²
+  EXPECT_DOUBLE_EQ(solver::laws::pore_spring_compression_energy(p, -1e-5, L), 0.5 * 1e7 * 1e-10);
+  EXPECT_DOUBLE_EQ(solver::laws::pore_spring_compression(p, -1e-5, L), -1e7 * 1e-5);
+}
