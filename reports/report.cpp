@@ -18,20 +18,6 @@ namespace fs = std::filesystem;
 // PNG alone is written (the page says so).
 constexpr std::size_t svg_panel_limit = 30000;
 
-// Writes under NAME.partial and renames, so readers never see half a file.
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path.string() + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw InputError(path.string() + ": cannot write (" + ec.message() + ")");
-}
-
 std::string fmt_time(double t) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.4g", t);
@@ -102,6 +88,24 @@ RunReport build_run(const RunFile& run, const fs::path& outdir, const std::strin
 
 }  // namespace
 
+// Writes under NAME.partial and renames, so readers never see half a file.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(path + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path + ": cannot write (" + ec.message() + ")");
+}
+
 void generate_report(const std::vector<std::string>& run_files, const std::string& outdir, const ReportOptions& opt) {
   if (run_files.empty()) throw InputError("mdem report: no run file given");
   std::vector<RunFile> runs;
@@ -128,7 +132,7 @@ void generate_report(const std::vector<std::string>& run_files, const std::strin
     if (labels.count(reports[k].summary.label) > 1)
       reports[k].summary.label += " (" + std::to_string(k + 1) + ": " + fs::path(reports[k].summary.file).filename().string() + ")";
 
-  write_atomically(out / "summary.json", summary_json(reports));
+  write_atomically((out / "summary.json").string(), summary_json(reports));
 
   std::string pdf_file;
   if (opt.pdf) {
@@ -138,7 +142,7 @@ void generate_report(const std::vector<std::string>& run_files, const std::strin
     if (ec) throw InputError((out / "report.pdf").string() + ": cannot write (" + ec.message() + ")");
     pdf_file = "report.pdf";
   }
-  write_atomically(out / "report.html", report_html(reports, pdf_file));
+  write_atomically((out / "report.html").string(), report_html(reports, pdf_file));
 }
 
 }  // namespace mdem::reports

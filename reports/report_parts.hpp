@@ -41,6 +41,10 @@ std::string report_html(const std::vector<RunReport>& runs, const std::string& p
 // PNGs under `outdir`, drawn as vectors where a PNG is missing).
 void write_pdf(const std::string& path, const std::string& outdir, const std::vector<RunReport>& runs);
 
+// Writes `text` to PATH.partial, then renames it to PATH, so readers never see half a file.
+// Throws mdem::InputError "PATH: cannot write (...)".
+void write_atomically(const std::string& path, const std::string& text);
+
 // The top-level block `key:` of a YAML text, as written (no YAML parser in reports/).
 std::string yaml_block(const std::string& yaml, const std::string& key);
 
