@@ -22,6 +22,7 @@
 #include "mdem/input_error.hpp"
 #include "reports/calibration_report.hpp"
 #include "reports/report.hpp"
+#include "reports/sweep_report.hpp"
 
 namespace {
 
@@ -134,8 +135,11 @@ int main(int argc, char** argv) {
   bool no_pdf = false, no_animation = false, report_force = false;
   auto* rep_cmd = app.add_subcommand("report", "Damage report (HTML, figures, summary.json) from one or more run.h5");
   rep_cmd->footer("Examples:\n  mdem report pier.h5 -o pier-report/\n"
-                  "  mdem report fig9.h5 fig10.h5 -o compare/   # side by side\n  mdem report run.h5 --stages 0.5,1,2");
-  rep_cmd->add_option("runs", report_inputs, "run.h5 files (several: side by side)")->required();
+                  "  mdem report fig9.h5 fig10.h5 -o compare/   # side by side\n  mdem report run.h5 --stages 0.5,1,2\n"
+                  "  mdem report ida/   # a sweep: IDA and fragility curves, ida/report.html");
+  rep_cmd->add_option("runs", report_inputs,
+                      "run.h5 files (several: side by side), or one sweep folder (or its sweep.h5)")
+      ->required();
   rep_cmd->add_option("-o,--output", report_out, "output folder")->capture_default_str();
   rep_cmd->add_option("--stages", stages, "stage times in seconds, e.g. 0.1,0.2,0.5 (default: automatic)");
   rep_cmd->add_flag("--no-pdf", no_pdf, "skip report.pdf");
@@ -193,6 +197,29 @@ int main(int argc, char** argv) {
     if (*run_cmd) return mdem::app::run_command(run);
     if (*cal_cmd) return mdem::app::calibrate_command(cal);
     if (*rep_cmd) {
+      // A folder: a sweep's (sweep.h5), else a run's (run.h5). A sweep's report goes into its own
+      // folder unless -o says otherwise, replacing the earlier one: it is derived from sweep.h5,
+      // which the sweep rewrites after every run.
+      if (report_inputs.size() == 1 && std::filesystem::is_directory(report_inputs[0]) &&
+          !mdem::reports::is_sweep_input(report_inputs[0])) {
+        const std::filesystem::path run_h5 = std::filesystem::path(report_inputs[0]) / "run.h5";
+        if (!std::filesystem::exists(run_h5))
+          throw mdem::InputError(report_inputs[0] +
+                                 ": holds neither sweep.h5 (mdem sweep) nor run.h5 (mdem run); give a run.h5 file or a "
+                                 "sweep folder");
+        report_inputs[0] = run_h5.string();
+      }
+      if (report_inputs.size() == 1 && mdem::reports::is_sweep_input(report_inputs[0])) {
+        const std::filesystem::path in(report_inputs[0]);
+        if (rep_cmd->count("-o") == 0)
+          report_out = std::filesystem::is_directory(in) ? in.string() : in.parent_path().string();
+        else
+          mdem::app::check_output("-o", report_out, mdem::app::OutputKind::report_folder, report_inputs, report_force);
+        if (report_out.empty()) report_out = ".";
+        mdem::reports::generate_sweep_report(report_inputs[0], report_out);
+        std::cout << "wrote " << (std::filesystem::path(report_out) / "report.html").string() << "\n";
+        return 0;
+      }
       mdem::reports::ReportOptions opt;
       opt.stage_times = parse_times(stages);
       mdem::app::check_output("-o", report_out, mdem::app::OutputKind::report_folder, report_inputs, report_force);

@@ -265,6 +265,9 @@ std::string yaml_block(const std::string& yaml, const std::string& key) {
   return out;
 }
 
+std::string escape_html(const std::string& text) { return esc(text); }
+const char* report_css() { return css; }
+
 std::string report_html(const std::vector<RunReport>& runs, const std::string& pdf_file) {
   std::ostringstream o;
   const bool many = runs.size() > 1;

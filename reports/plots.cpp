@@ -23,6 +23,9 @@ struct Curve {
   std::vector<double> x, y;
   std::string label;
   PLINT colour = black;
+  PLINT style = 1;
+  double width = 1.6;
+  bool points = false;
 };
 
 // Keeps the first and last point and, per bucket of consecutive samples, the lowest and
@@ -30,7 +33,7 @@ struct Curve {
 Curve decimate(const Curve& c, std::size_t max_points = 4000) {
   const std::size_t n = std::min(c.x.size(), c.y.size());
   if (n <= max_points) return c;
-  Curve out{{}, {}, c.label, c.colour};
+  Curve out{{}, {}, c.label, c.colour, c.style, c.width, c.points};
   const std::size_t buckets = max_points / 2;
   const double width = static_cast<double>(n) / static_cast<double>(buckets);
   for (std::size_t b = 0; b < buckets; ++b) {
@@ -68,7 +71,8 @@ void range(const std::vector<Curve>& curves, bool x_axis, double& lo, double& hi
 }
 
 void render(const char* device, const std::string& file, const std::string& title, const std::string& xlabel,
-            const std::string& ylabel, const std::vector<Curve>& curves, bool log_x) {
+            const std::string& ylabel, const std::vector<Curve>& curves, const PlotAxes& axes) {
+  const bool log_x = axes.log_x;
   plstream pls;
   pls.sdev(device);
   pls.sfnam(file.c_str());
@@ -92,6 +96,11 @@ void render(const char* device, const std::string& file, const std::string& titl
   double x0, x1, y0, y1;
   range(shown, true, x0, x1);
   range(shown, false, y0, y1);
+  if (axes.x_lo < axes.x_hi) {
+    x0 = log_x ? std::log10(std::max(axes.x_lo, 1e-12)) : axes.x_lo;
+    x1 = log_x ? std::log10(std::max(axes.x_hi, 1e-12)) : axes.x_hi;
+  }
+  if (axes.y_lo < axes.y_hi) y0 = axes.y_lo, y1 = axes.y_hi;
   pls.wind(x0, x1, y0, y1);
   const char* xopt_grid = log_x ? "gl" : "g";
   pls.col0(light_grey);
@@ -101,26 +110,51 @@ void render(const char* device, const std::string& file, const std::string& titl
   pls.width(1.0);
   pls.box(log_x ? "bclnst" : "bcnst", 0, 0, "bcnstv", 0, 0);
   pls.lab(xlabel.c_str(), ylabel.c_str(), title.c_str());
-  pls.width(1.6);
   for (const Curve& c : shown) {
     pls.col0(c.colour);
-    pls.line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
+    pls.width(c.width);
+    pls.lsty(c.style);
+    // Runs of finite points, so that a gap (NaN) breaks the line instead of ending the plot.
+    std::vector<PLFLT> xs, ys;
+    auto flush = [&] {
+      if (c.points && !xs.empty()) pls.string(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), "●");
+      else if (xs.size() > 1) pls.line(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+      xs.clear();
+      ys.clear();
+    };
+    for (std::size_t k = 0; k < std::min(c.x.size(), c.y.size()); ++k) {
+      if (std::isfinite(c.x[k]) && std::isfinite(c.y[k])) {
+        xs.push_back(c.x[k]);
+        ys.push_back(c.y[k]);
+      } else {
+        flush();
+      }
+    }
+    flush();
   }
-  if (curves.size() > 1) {
-    const PLINT n = static_cast<PLINT>(curves.size());
-    std::vector<PLINT> opt(n, PL_LEGEND_LINE), colours(n), styles(n, 1), text_colours(n, black);
-    std::vector<PLFLT> widths(n, 1.6);
-    std::vector<const char*> text(n);
+  pls.lsty(1);
+  std::vector<const Curve*> labelled;
+  for (const Curve& c : curves)
+    if (!c.label.empty()) labelled.push_back(&c);
+  if (curves.size() > 1 && !labelled.empty()) {
+    const PLINT n = static_cast<PLINT>(labelled.size());
+    std::vector<PLINT> opt(n, PL_LEGEND_LINE), colours(n), styles(n, 1), text_colours(n, black), symbol_numbers(n, 1);
+    std::vector<PLFLT> widths(n, 1.6), symbol_scales(n, 1.0);
+    std::vector<const char*> text(n), symbols(n, "●");
     for (PLINT k = 0; k < n; ++k) {
-      colours[k] = curves[k].colour;
-      text[k] = curves[k].label.c_str();
+      colours[k] = labelled[k]->colour;
+      styles[k] = labelled[k]->style;
+      widths[k] = labelled[k]->width;
+      if (labelled[k]->points) opt[k] = PL_LEGEND_SYMBOL;
+      text[k] = labelled[k]->label.c_str();
     }
     PLFLT w, h;
     pls.width(1.0);
-    pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
+    const PLINT corner = axes.legend_bottom_right ? PL_POSITION_BOTTOM | PL_POSITION_RIGHT : PL_POSITION_TOP | PL_POSITION_LEFT;
+    pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, corner | PL_POSITION_INSIDE,
                0.02, 0.02, 0.08, 0, black, 1, 0, 0, n, opt.data(), 0.8, 0.9, 2.0, 0.0, text_colours.data(),
                text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(),
-               nullptr, nullptr, nullptr, nullptr);
+               colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
   }
 }
 
@@ -151,9 +185,15 @@ class Plotter {
   Plotter(const std::string& figdir, const std::string& prefix) : figdir_(figdir), prefix_(prefix) {}
   PlotResult plot(const std::string& key, const std::string& title, const std::string& xlabel,
                   const std::string& ylabel, const std::vector<Curve>& curves, bool log_x = false) {
+    PlotAxes axes;
+    axes.log_x = log_x;
+    return plot(key, title, xlabel, ylabel, curves, axes);
+  }
+  PlotResult plot(const std::string& key, const std::string& title, const std::string& xlabel,
+                  const std::string& ylabel, const std::vector<Curve>& curves, const PlotAxes& axes) {
     PlotResult r{key, title, prefix_ + key + ".png", prefix_ + key + ".svg", ""};
-    render("pngcairo", (std::filesystem::path(figdir_) / r.png).string(), title, xlabel, ylabel, curves, log_x);
-    render(svg_device_, (std::filesystem::path(figdir_) / r.svg).string(), title, xlabel, ylabel, curves, log_x);
+    render("pngcairo", (std::filesystem::path(figdir_) / r.png).string(), title, xlabel, ylabel, curves, axes);
+    render(svg_device_, (std::filesystem::path(figdir_) / r.svg).string(), title, xlabel, ylabel, curves, axes);
     return r;
   }
   const char* svg_device_ = has_device("svgcairo") ? "svgcairo" : "svg";
@@ -169,11 +209,13 @@ PlotResult skipped(const std::string& key, const std::string& title, const std::
 }  // namespace
 
 PlotResult plot_lines(const std::string& figdir, const std::string& key, const std::string& title,
-                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines) {
+                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines,
+                      const PlotAxes& axes) {
   std::vector<Curve> curves;
-  for (const LineSeries& l : lines) curves.push_back({l.x, l.y, l.label, static_cast<PLINT>(l.colour)});
+  for (const LineSeries& l : lines)
+    curves.push_back({l.x, l.y, l.label, static_cast<PLINT>(l.colour), static_cast<PLINT>(l.style), l.width, l.points});
   Plotter p(figdir, "");
-  return p.plot(key, title, xlabel, ylabel, curves);
+  return p.plot(key, title, xlabel, ylabel, curves, axes);
 }
 
 bool plplot_available(std::string& why) {

@@ -27,13 +27,24 @@ std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary
 
 // A line of a plot for callers outside this file (e.g. calibration curves). Colours: 1 black,
 // 2 red, 3 blue, 4 green, 5 orange, 6 purple, 7 light grey.
+// Non-finite points are left out. Only labelled series appear in the legend.
 struct LineSeries {
   std::vector<double> x, y;
   std::string label;
   int colour = 1;
+  int style = 1;         // PLplot line style: 1 solid, 2 short dashes, 3 long dashes
+  double width = 1.6;
+  bool points = false;   // markers (filled circles) at the points instead of a line
+};
+// Axes of plot_lines: log x (decades), fixed ranges (lo < hi; otherwise from the data), legend corner.
+struct PlotAxes {
+  bool log_x = false;
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+  bool legend_bottom_right = false;  // default: top left
 };
 // Writes <figdir>/<key>.png and .svg with these lines.
 PlotResult plot_lines(const std::string& figdir, const std::string& key, const std::string& title,
-                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines);
+                      const std::string& xlabel, const std::string& ylabel, const std::vector<LineSeries>& lines,
+                      const PlotAxes& axes = {});
 
 }  // namespace mdem::reports

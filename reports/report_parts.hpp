@@ -41,6 +41,10 @@ std::string report_html(const std::vector<RunReport>& runs, const std::string& p
 // PNGs under `outdir`, drawn as vectors where a PNG is missing).
 void write_pdf(const std::string& path, const std::string& outdir, const std::vector<RunReport>& runs);
 
+// HTML-escaped text (& < > " '), and the style sheet of report.html, for the other pages of reports/.
+std::string escape_html(const std::string& text);
+const char* report_css();
+
 // Writes `text` to PATH.partial, then renames it to PATH, so readers never see half a file.
 // Throws mdem::InputError "PATH: cannot write (...)".
 void write_atomically(const std::string& path, const std::string& text);

@@ -29,7 +29,8 @@ struct SweepRow {
   double residual_drift = 0.0; // |top drift| / height at the end (ratio)
   double damage_index = 0.0;   // as reports::summarize (fraction of broken pore-springs)
   double peak_base_shear = 0.0;  // N
-  std::string damage_state;    // none | slight | moderate | extensive | collapse (reports/damage.hpp)
+  std::string damage_state;    // none | slight | moderate | extensive | collapse (reports/damage.hpp;
+                               // its "severe" is read as extensive)
   bool collapse = false;       // by the sweep's collapse definition
   std::string status;          // finished | unstable | failed
   double wall_time = 0.0;      // s
