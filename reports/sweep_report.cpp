@@ -178,6 +178,7 @@ std::string link_from(const std::string& outdir, const fs::path& target) {
 }
 
 std::string theta_text(const FragilityFit& f, const std::string& unit) {
+  if (f.runs == 0) return "&ndash;";
   switch (f.bound) {
     case ThetaBound::estimate: return num(f.theta, "%.3g") + " " + unit;
     case ThetaBound::above: return "&gt; " + num(f.theta, "%.3g") + " " + unit;
@@ -322,9 +323,9 @@ Json summary(const SweepPage& pg) {
                         : f.bound == ThetaBound::below  ? "below"
                                                         : "between";
     s["theta_is"] = bound;
-    s["theta"] = f.theta;
-    s["theta_low"] = f.theta_low;
-    s["theta_high"] = f.theta_high;
+    s["theta"] = f.runs > 0 ? Json(f.theta) : Json(nullptr);
+    s["theta_low"] = f.runs > 0 ? Json(f.theta_low) : Json(nullptr);
+    s["theta_high"] = f.runs > 0 ? Json(f.theta_high) : Json(nullptr);
     s["beta"] = f.identifiable ? Json(f.beta) : Json(nullptr);
     s["beta_low"] = f.identifiable ? Json(f.beta_low) : Json(nullptr);
     s["beta_high"] = f.identifiable ? Json(f.beta_high) : Json(nullptr);

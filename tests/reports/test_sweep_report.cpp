@@ -210,6 +210,34 @@ TEST(SweepReport, WritesThePageFiguresAndSummary) {
   EXPECT_FALSE(fs::exists(dir / "sweep_summary.json.partial"));
 }
 
+TEST(SweepReport, EmptyFailedAndOneLevelSweepsStillWriteAPage) {
+  SweepTable empty = test::synthetic_sweep(1);
+  empty.rows.clear();
+  SweepTable failed = test::synthetic_sweep(2);
+  for (SweepRow& r : failed.rows) r.status = "failed", r.collapse = false;
+  SweepTable one = test::synthetic_sweep(4);
+  std::erase_if(one.rows, [](const SweepRow& r) { return r.level != 1.0; });
+  int k = 0;
+  for (const SweepTable* t : {&empty, &failed, &one}) {
+    const fs::path dir = test::temp_dir("sweep_degenerate" + std::to_string(k++));
+    write_sweep_table(dir.string(), *t);
+    generate_sweep_report(dir.string(), (dir / "out").string());
+    const std::string html = read_text(dir / "out" / "report.html");
+    const std::vector<std::string> theta = cells(html, "theta");
+    EXPECT_EQ(theta.size(), 4u);
+    if (t == &one) {
+      EXPECT_EQ(theta[3], "&asymp; 1 g");  // one IM: θ is that IM, flagged
+      EXPECT_NE(html.find("<b>no</b>: one IM only (1): its fraction"), std::string::npos);
+    } else {
+      EXPECT_EQ(theta[3], "&ndash;");  // no counted run
+      EXPECT_NE(html.find("<b>no</b>: no runs"), std::string::npos);
+    }
+    for (const char* bad : {">nan", ">inf", ">-nan", ">-inf", "nan ", " inf ", "-inf"})  // printf of NaN, ±∞
+      EXPECT_EQ(html.find(bad), std::string::npos) << bad << " in the page of sweep " << k - 1;
+    EXPECT_TRUE(fs::exists(dir / "out" / "figures" / "ida_drift.png"));
+  }
+}
+
 TEST(SweepReport, ASweepIsRecognisedByFolderOrFile) {
   const fs::path dir = test::temp_dir("sweep_detect");
   EXPECT_FALSE(is_sweep_input(dir.string()));
