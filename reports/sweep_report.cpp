@@ -375,6 +375,8 @@ bool counts(const SweepRow& row) { return row.status == "finished" || row.collap
 double counted_fractile(std::vector<double> values, double p) {
   if (values.empty()) return NAN;
   std::vector<double> finite;
+  std::erase_if(values, [](double v) { return std::isnan(v); });  // a response not recorded
+  if (values.empty()) return NAN;
   for (double v : values)
     if (!std::isinf(v)) finite.push_back(v);
   const double survived = static_cast<double>(finite.size()) / static_cast<double>(values.size());  // 1 − c

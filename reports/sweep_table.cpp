@@ -3,6 +3,7 @@
 #include "reports/sweep_table.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -200,7 +201,13 @@ SweepTable read_sweep_table(const std::string& dir_or_file) {
             if constexpr (std::is_same_v<V, std::string>) {
               values = f.read_strings(p);
             } else {
-              for (double d : f.read<double>(p)) values.push_back(static_cast<V>(d));
+              for (double d : f.read<double>(p)) {
+                if constexpr (std::is_same_v<V, int>)
+                  if (!(std::abs(d) <= 2147483647.0) || d != std::floor(d))
+                    fail(p + ": row " + std::to_string(values.size()) + " holds " + number_text(d) +
+                         ", expected a whole number");
+                values.push_back(static_cast<V>(d));
+              }
             }
             if (!first) {
               first = col.name;

@@ -51,7 +51,8 @@ struct SweepTable {
 void write_sweep_table(const std::string& dir, const SweepTable& table);
 
 // Reads DIR/sweep.h5 (or a sweep.h5 path). Throws mdem::InputError naming the file for a file
-// that is missing, not HDF5, not an mdem sweep, or has columns of unequal length.
+// that is missing, not HDF5, not an mdem sweep (root attr format), newer than version 1, short
+// of a column, has columns of unequal length, or a seed that is not a whole number.
 SweepTable read_sweep_table(const std::string& dir_or_file);
 
 }  // namespace mdem::reports

@@ -49,6 +49,7 @@ TEST(SweepReport, CountedFractilesTreatCollapseAsInfinite) {
   EXPECT_TRUE(std::isinf(counted_fractile({4, INFINITY, 1, 2}, 0.76)));
   EXPECT_TRUE(std::isinf(counted_fractile({INFINITY, INFINITY}, 0.16)));
   EXPECT_TRUE(std::isnan(counted_fractile({}, 0.5)));
+  EXPECT_DOUBLE_EQ(counted_fractile({NAN, 3, 1, 2}, 0.5), 2.0);  // not recorded: left out
 }
 
 TEST(SweepReport, IdaFractilesOfAHandMadeTable) {

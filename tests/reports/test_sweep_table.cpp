@@ -196,6 +196,13 @@ TEST(SweepTable, RefusesColumnsOfUnequalLengthAndMissingColumns) {
     f.remove("/runs/status");
   }
   EXPECT_EQ(error_of(path), path + ": missing dataset /runs/status");
+  write_sweep_table(dir.string(), sample_table());
+  {
+    h5::File f(path, h5::File::Mode::write);
+    f.remove("/runs/seed");
+    f.write<double>("/runs/seed", {1.0, 2.5});
+  }
+  EXPECT_EQ(error_of(path), path + ": /runs/seed: row 1 holds 2.5, expected a whole number");
 }
 
 }  // namespace
