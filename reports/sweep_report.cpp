@@ -197,7 +197,7 @@ std::string page_html(const SweepPage& pg) {
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << escape_html(title)
     << "</title><style>" << report_css()
     << ".grid{display:grid;grid-template-columns:repeat(auto-fit,minmax(520px,1fr));gap:1em}"
-       "td.n{white-space:nowrap}figure{margin:0}figure img{width:100%;max-width:720px;display:block}</style></head><body>\n";
+       "td.n{white-space:nowrap}tr.left-out td{color:#888}figure{margin:0}figure img{width:100%;max-width:720px;display:block}</style></head><body>\n";
   o << "<h1>" << escape_html(title) << "</h1>\n<table>";
   auto row = [&](const std::string& k, const std::string& v) { o << "<tr><th>" << k << "</th><td>" << v << "</td></tr>"; };
   std::set<std::string> records;
