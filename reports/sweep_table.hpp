@@ -29,7 +29,8 @@ struct SweepRow {
   double residual_drift = 0.0; // |top drift| / height at the end (ratio)
   double damage_index = 0.0;   // as reports::summarize (fraction of broken pore-springs)
   double peak_base_shear = 0.0;  // N
-  std::string damage_state;    // none | slight | moderate | extensive | collapse (reports/damage.hpp)
+  std::string damage_state;    // none | slight | moderate | extensive | collapse (reports/damage.hpp;
+                               // its "severe" is read as extensive)
   bool collapse = false;       // by the sweep's collapse definition
   std::string status;          // finished | unstable | failed
   double wall_time = 0.0;      // s
@@ -50,7 +51,8 @@ struct SweepTable {
 void write_sweep_table(const std::string& dir, const SweepTable& table);
 
 // Reads DIR/sweep.h5 (or a sweep.h5 path). Throws mdem::InputError naming the file for a file
-// that is missing, not HDF5, not an mdem sweep, or has columns of unequal length.
+// that is missing, not HDF5, not an mdem sweep (root attr format), newer than version 1, short
+// of a column, has columns of unequal length, or a seed that is not a whole number.
 SweepTable read_sweep_table(const std::string& dir_or_file);
 
 }  // namespace mdem::reports
