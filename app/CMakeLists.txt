@@ -15,3 +15,13 @@ if(NOT git_status EQUAL 0 OR MDEM_COMMIT STREQUAL "")
 endif()
 target_compile_definitions(mdem PRIVATE MDEM_COMMIT="${MDEM_COMMIT}")
 target_link_libraries(mdem PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt GSL::gsl)
+# MPI for `mdem sweep` under mpirun (Debian's Open MPI: libopenmpi-dev). Without it mdem builds
+# as before and `mdem sweep` runs on local cores only.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(mdem_app PRIVATE MPI::MPI_C)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sweep_command.cpp PROPERTIES COMPILE_DEFINITIONS MDEM_WITH_MPI=1)
+  message(STATUS "mdem sweep: MPI ${MPI_C_VERSION} found")
+else()
+  message(STATUS "mdem sweep: MPI not found; mdem sweep runs on local cores only")
+endif()

@@ -1,4 +1,4 @@
-// mdem command line: run, calibrate, report, demo. Bad input: one line on stderr, exit status 2.
+// mdem command line: run, calibrate, report, demo, sweep. Bad input: one line on stderr, exit status 2.
 #include <CLI/CLI.hpp>
 #include <gsl/gsl_version.h>
 #include <omp.h>
@@ -16,6 +16,7 @@
 #include "app/demo_command.hpp"
 #include "app/output_path.hpp"
 #include "app/run_command.hpp"
+#include "app/sweep_command.hpp"
 #include "app/units.hpp"
 #include "h5/file.hpp"
 #include "mdem/physics_version.hpp"
@@ -74,6 +75,8 @@ std::string version_text() {
     << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << ", GSL " << GSL_VERSION << ", NLopt " << nlopt::version_major()
     << "." << nlopt::version_minor() << "." << nlopt::version_bugfix() << ", CLI11 " << CLI11_VERSION << ", OpenMP "
     << _OPENMP;
+  const std::string mpi = mdem::app::mpi_library_version();
+  o << ", MPI " << (mpi.empty() ? "none (mdem sweep runs on local cores only)" : mpi);
   return o.str();
 }
 
@@ -151,9 +154,21 @@ int main(int argc, char** argv) {
       ->transform(kDuration);
   demo_cmd->add_flag("--force", demo.force, "replace an earlier demo in the output folder");
 
+  mdem::app::SweepArgs sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Record suite (IDA): every record x level x seed of sweep.yaml as a run, "
+                                                "on local cores or under mpirun; DIR/sweep.h5 + sweep.csv");
+  sweep_cmd->footer("Examples:\n  mdem sweep scenarios/sweeps/pier-ida.yaml -o pier-ida/ --jobs 2\n"
+                    "  mdem sweep pier-ida.yaml -o pier-ida/      # again: skips finished runs, resumes the others\n"
+                    "  mpirun -n 8 mdem sweep pier-ida.yaml -o /shared/pier-ida/\n  mdem report pier-ida/");
+  sweep_cmd->add_option("sweep", sweep.sweep_file, "sweep.yaml")->required()->check(CLI::ExistingFile);
+  sweep_cmd->add_option("-o,--output", sweep.output, "output folder (runs/, sweep.h5, sweep.csv, sweep.log)")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at a time on this machine (default: the usable cores); not under mpirun")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_flag("--force", sweep.force, "start over: remove the folder's earlier runs and table");
+
   // `mdem help [command]`, `mdem version`, and a word that is no command (CLI11 would say only
   // "A subcommand is required").
-  const std::vector<std::string> commands = {"run", "calibrate", "report", "demo"};
+  const std::vector<std::string> commands = {"run", "calibrate", "report", "demo", "sweep"};
   if (argc >= 2 && argv[1][0] != '-') {
     const std::string first = argv[1];
     if (first == "help") {
@@ -171,7 +186,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (std::find(commands.begin(), commands.end(), first) == commands.end()) {
-      std::cerr << "mdem: unknown command \"" << first << "\"; the commands are run, calibrate, report, demo "
+      std::cerr << "mdem: unknown command \"" << first << "\"; the commands are run, calibrate, report, demo, sweep "
                 << "(mdem help COMMAND)\n";
       return 2;
     }
@@ -206,6 +221,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*demo_cmd) return mdem::app::demo_command(demo);
+    if (*sweep_cmd) {
+      sweep.command_line = run.command_line;
+      return mdem::app::sweep_command(sweep);
+    }
   } catch (const mdem::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -942,6 +942,11 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
 
 }  // namespace
 
+records::TimeSeries read_ground_motion(const Node& ground_motion) {
+  std::string description, direction, fact;
+  return read_ground_motion(ground_motion, &description, &direction, &fact);
+}
+
 Scenario load_scenario(const std::string& path, const ScenarioOptions& options) {
   const Node root = Node::load_file(path);
   std::ifstream in(path);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "app/yaml_reader.hpp"
+#include "records/time_series.hpp"
 #include "solver/model.hpp"
 
 namespace mdem::app {
@@ -40,5 +42,10 @@ struct ScenarioOptions {
 // file:line:column and the key.
 Scenario load_scenario(const std::string& path, const ScenarioOptions& options = {});
 Scenario load_scenario_text(const std::string& text, const std::string& name, const ScenarioOptions& options = {});
+
+// The acceleration a load.ground_motion map gives, exactly as a run reads it (records read with
+// their reader keys, then `scale` / `scale_to_pga`): `mdem sweep` measures a record's intensity
+// with it. InputError located at the map's keys.
+records::TimeSeries read_ground_motion(const Node& ground_motion);
 
 }  // namespace mdem::app

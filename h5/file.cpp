@@ -9,6 +9,15 @@ namespace {
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw Error("HDF5: cannot " + what);
 }
+// Creation properties without object times: HDF5 stamps every object header with its creation
+// and change times by default, so that two runs of one scenario differed in a hundred bytes
+// (mdem sweep's serial and MPI run files must be byte-identical, docs/output.md).
+hid_t untimed(hid_t property_class) {
+  const hid_t p = H5Pcreate(property_class);
+  if (p >= 0) H5Pset_obj_track_times(p, 0);
+  return p;
+}
+
 hid_t checked(hid_t id, const std::string& what) {
   if (id < 0) throw Error("HDF5: cannot " + what);
   return id;
@@ -128,7 +137,10 @@ void File::flush() {
 
 void File::group(const std::string& path) {
   if (H5Lexists(id_, path.c_str(), H5P_DEFAULT) > 0) return;
-  const hid_t g = checked(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  const hid_t gcpl = untimed(H5P_GROUP_CREATE);
+  const hid_t g = H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  checked(g, "create " + path);
   H5Gclose(g);
 }
 
@@ -238,7 +250,7 @@ void File::write_row_view(const std::string& path, const std::string& source, hs
     count[0] = 1;
     st = H5Sselect_hyperslab(src_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
     view_space = H5Screate_simple(rank - 1, dims.data() + 1, nullptr);
-    dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    dcpl = untimed(H5P_DATASET_CREATE);
     lcpl = H5Pcreate(H5P_LINK_CREATE);
     // "." is this file, whatever its name becomes (NAME.partial is renamed to NAME).
     if (st >= 0) st = H5Pset_virtual(dcpl, view_space, ".", source.c_str(), src_space);
@@ -273,7 +285,7 @@ template <typename T>
 void File::write(const std::string& path, const std::vector<T>& data, std::vector<hsize_t> dims, bool compress) {
   if (dims.empty()) dims = {static_cast<hsize_t>(data.size())};
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const hid_t dcpl = untimed(H5P_DATASET_CREATE);
   if (compress && data.size() > 4096) {
     std::vector<hsize_t> chunk = dims;
     chunk[0] = std::min<hsize_t>(dims[0], 65536);
@@ -367,7 +379,9 @@ void File::write_strings(const std::string& path, const std::vector<std::string>
   for (const auto& s : data) ptrs.push_back(s.c_str());
   const hsize_t n = data.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
-  const hid_t ds = H5Dcreate2(id_, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t dcpl = untimed(H5P_DATASET_CREATE);
+  const hid_t ds = H5Dcreate2(id_, path.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
   herr_t st = ds >= 0 ? 0 : -1;
   if (ds >= 0 && n > 0) st = H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
   if (ds >= 0 && H5Dclose(ds) < 0) st = -1;
@@ -431,7 +445,7 @@ Appendable Appendable::create(File& f, const std::string& path, std::vector<hsiz
     }
   }
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const hid_t dcpl = untimed(H5P_DATASET_CREATE);
   H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
   if (compress) {
     H5Pset_shuffle(dcpl);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -28,8 +29,20 @@ namespace {
 
 constexpr std::size_t kSeriesBuffer = 256;  // rows kept in memory between HDF5 appends
 
+// SOURCE_DATE_EPOCH set: the file is to be reproducible, so it keeps no wall time either
+// (/meta step_loop_seconds is 0; run.log still says how long the step loop took).
+bool reproducible_output() { return std::getenv("SOURCE_DATE_EPOCH") != nullptr; }
+
+// The time a run was created, or SOURCE_DATE_EPOCH when it is set (the reproducible-builds
+// convention: seconds since 1970 UTC), so that two runs of one scenario give byte-identical files
+// (docs/output.md; mdem sweep's serial and MPI runs, tests/app/test_sweep.cpp).
 std::string iso_now() {
-  const std::time_t t = std::time(nullptr);
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (end != epoch && *end == '\0' && v >= 0) t = static_cast<std::time_t>(v);
+  }
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
@@ -588,7 +601,7 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   f.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
   f.attr("/meta", "status", status);
   f.attr("/meta", "complete", static_cast<int64_t>(complete ? 1 : 0));
-  f.attr("/meta", "step_loop_seconds", step_loop_seconds);
+  f.attr("/meta", "step_loop_seconds", reproducible_output() ? 0.0 : step_loop_seconds);
   f.attr("/meta", "mean_interactions", sim.mean_interactions());
   f.attr("/meta", "neighbour_rebuilds", static_cast<int64_t>(sim.neighbour_rebuilds()));
   write_frame_views(f);

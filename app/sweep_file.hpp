@@ -1,0 +1,64 @@
+// sweep.yaml → the runs of a record sweep (`mdem sweep`, docs/sweep.md): a scenario, records,
+// an intensity measure with its levels, seeds, what counts as collapse. The only place that
+// knows the sweep file's YAML, and the one that writes each run's scenario copy.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mdem::app {
+
+enum class IntensityMeasure { pga, sa };
+
+struct SweepRecord {
+  std::string name;  // the file's stem: the first part of its runs' names, the record column
+  std::string path;  // absolute
+  // Reader keys of load.ground_motion given with the record (format, unit, dt, column,
+  // resample, baseline), as written.
+  std::vector<std::pair<std::string, std::string>> keys;
+  double im_unscaled = 0.0;  // the record's own intensity (as the run reads it, before scaling) [g]
+};
+
+struct SweepSpec {
+  std::string file;               // sweep.yaml as given
+  std::string scenario;           // absolute path of the scenario
+  std::string scenario_as_given;  // as written in sweep.yaml
+  std::vector<SweepRecord> records;
+  IntensityMeasure measure = IntensityMeasure::pga;
+  double period = 0.0;            // T₁ [s] of Sa(T₁, 5%); 0 for PGA
+  std::vector<double> levels;     // target intensities [g], in the order given
+  std::vector<int> seeds{1};      // packing seeds
+  std::string duration;           // each run's duration as written ("2 s"); empty: the scenario's
+  double collapse_drift = 0.10;   // max drift ratio beyond which a run counts as collapsed
+  std::string checkpoint_every = "10min";  // passed to each run (mdem run --checkpoint-every)
+};
+
+// Reads and checks the whole file, and reads every record as the scenario's
+// load.ground_motion would (so that a bad record stops the sweep before its first run). Any
+// problem is an mdem::InputError "sweep.yaml:line:column: key: ...".
+SweepSpec read_sweep_file(const std::string& path);
+
+// One (record, level, seed): its folder name under DIR/runs/, e.g. "ElCentro1940_IELC180_l0.3_s1".
+struct SweepRun {
+  std::string name;
+  std::size_t record = 0;
+  std::size_t level = 0;
+  int seed = 0;
+};
+// All runs, record by record, then level, then seed: the order of the sweep table's rows.
+std::vector<SweepRun> sweep_runs(const SweepSpec& spec);
+
+// The scenario copy a run runs (its record, scaling, seed and duration substituted; paths
+// made absolute, so that the copy runs from its own folder), and the intensity of the scaled
+// record as the run will read it [g].
+struct PreparedRun {
+  std::string scenario_text;
+  double im = 0.0;
+  std::string scaling;  // "scale_to_pga: 0.3 g" or "scale: 1.234 (Sa(0.5 s) 0.3 g)"
+};
+PreparedRun prepare_run(const SweepSpec& spec, const SweepRun& run);
+
+// "PGA" or "Sa(T1,5%)", as in the sweep table.
+std::string measure_name(IntensityMeasure m);
+
+}  // namespace mdem::app
