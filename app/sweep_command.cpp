@@ -80,19 +80,6 @@ std::string self_exe() {
   return ec ? std::string("/proc/self/exe") : p.string();
 }
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw OutputFailed(tmp.string() + ": cannot be written");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw OutputFailed(path.string() + ": cannot be written (" + ec.message() + ")");
-}
-
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
@@ -297,7 +284,7 @@ class Sweep {
         continue;
       }
       fs::create_directories(rd);
-      write_atomically(rd / "scenario.yaml", js.prepared.scenario_text);
+      reports::write_atomically((rd / "scenario.yaml").string(), js.prepared.scenario_text);
       pending_.push_back(j);
     }
   }
@@ -424,7 +411,7 @@ class Sweep {
         r.damage_index = s.damage_index;
         r.peak_base_shear = s.peak_base_shear.value_or(0.0);
         r.damage_state = reports::to_string(s.state);
-        if (write_summary) write_atomically(run_dir(j) / "summary.json", reports::summary_json({rep}));
+        if (write_summary) reports::write_atomically((run_dir(j) / "summary.json").string(), reports::summary_json({rep}));
       } catch (const std::exception& e) {
         std::cerr << "mdem sweep: run " << name(j) << ": its run.h5 cannot be summarized (" << e.what()
                   << "); recorded as failed\n";
@@ -541,7 +528,7 @@ int sweep_command(const SweepArgs& args) {
     if (!log->open((dir / "sweep.log").string(), true))
       std::cerr << "warning: " << (dir / "sweep.log").string() << " cannot be written; the sweep keeps no log\n";
     log->line("mdem " + std::string(MDEM_VERSION) + " sweep" + (args.command_line.empty() ? "" : ": " + args.command_line));
-    write_atomically(dir / "sweep.yaml", sweep_text);
+    reports::write_atomically((dir / "sweep.yaml").string(), sweep_text);
     sweep.emplace(spec, runs, dir);
     sweep->scan();
   } catch (...) {
