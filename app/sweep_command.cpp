@@ -42,9 +42,7 @@
 #include "app/progress.hpp"
 #include "app/sweep_file.hpp"
 #include "mdem/input_error.hpp"
-#include "reports/damage.hpp"
-#include "reports/report_parts.hpp"
-#include "reports/run_file.hpp"
+#include "reports/report.hpp"
 #include "reports/sweep_table.hpp"
 #include "solver/run.hpp"
 #include "solver/threads.hpp"
@@ -78,6 +76,20 @@ std::string self_exe() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string("/proc/self/exe") : p.string();
+}
+
+// The scenario copies and sweep.yaml: under NAME.partial, then renamed (a reader never sees half).
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw InputError(path.string() + ": cannot write");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path.string() + ": cannot write (" + ec.message() + ")");
 }
 
 std::string read_text(const fs::path& p) {
@@ -271,9 +283,9 @@ class Sweep {
       const fs::path h5 = rd / "run.h5";
       std::optional<std::string> done;
       if (fs::exists(h5, ec)) try {
-          const reports::RunFile f(h5.string());
-          if (f.meta().complete) done = "finished";
-          else if (f.meta().status.rfind("unstable", 0) == 0) done = "unstable";
+          const reports::RunDamage d = reports::run_damage(h5.string());
+          if (d.complete) done = "finished";
+          else if (d.status.rfind("unstable", 0) == 0) done = "unstable";
         } catch (const std::exception&) {
         }
       if (done) {
@@ -284,7 +296,7 @@ class Sweep {
         continue;
       }
       fs::create_directories(rd);
-      reports::write_atomically((rd / "scenario.yaml").string(), js.prepared.scenario_text);
+      write_atomically(rd / "scenario.yaml", js.prepared.scenario_text);
       pending_.push_back(j);
     }
   }
@@ -402,16 +414,13 @@ class Sweep {
     r.run = relative_h5(j);
     if (status != "failed") {
       try {
-        const reports::RunFile f((run_dir(j) / "run.h5").string());
-        reports::RunReport rep;
-        rep.summary = reports::summarize(f);
-        const reports::RunSummary& s = rep.summary;
-        r.max_drift = s.max_drift.value_or(0.0);
-        r.residual_drift = s.residual_drift.value_or(0.0);
-        r.damage_index = s.damage_index;
-        r.peak_base_shear = s.peak_base_shear.value_or(0.0);
-        r.damage_state = reports::to_string(s.state);
-        if (write_summary) reports::write_atomically((run_dir(j) / "summary.json").string(), reports::summary_json({rep}));
+        const reports::RunDamage d = reports::run_damage((run_dir(j) / "run.h5").string(),
+                                                         write_summary ? (run_dir(j) / "summary.json").string() : "");
+        r.max_drift = d.max_drift;
+        r.residual_drift = d.residual_drift;
+        r.damage_index = d.damage_index;
+        r.peak_base_shear = d.peak_base_shear;
+        r.damage_state = d.damage_state;
       } catch (const std::exception& e) {
         std::cerr << "mdem sweep: run " << name(j) << ": its run.h5 cannot be summarized (" << e.what()
                   << "); recorded as failed\n";
@@ -528,7 +537,7 @@ int sweep_command(const SweepArgs& args) {
     if (!log->open((dir / "sweep.log").string(), true))
       std::cerr << "warning: " << (dir / "sweep.log").string() << " cannot be written; the sweep keeps no log\n";
     log->line("mdem " + std::string(MDEM_VERSION) + " sweep" + (args.command_line.empty() ? "" : ": " + args.command_line));
-    reports::write_atomically((dir / "sweep.yaml").string(), sweep_text);
+    write_atomically(dir / "sweep.yaml", sweep_text);
     sweep.emplace(spec, runs, dir);
     sweep->scan();
   } catch (...) {
