@@ -276,7 +276,10 @@ PreparedRun prepare_run(const SweepSpec& spec, const SweepRun& run) {
   root["load"]["ground_motion"] = gm;
   root["seed"] = run.seed;
   if (!spec.duration.empty()) root["duration"] = spec.duration;
-  if (root["name"]) root["name"] = root["name"].as<std::string>() + " [sweep run " + run.name + "]";
+  // The scenario's own name may name its own record and scaling: the run's says what it ran.
+  const std::string scenario_name = root["name"] ? root["name"].as<std::string>() : fs::path(spec.scenario).stem().string();
+  root["name"] = "sweep run " + run.name + ": " + fs::path(record.path).filename().string() + ", " + out.scaling +
+                 ", seed " + std::to_string(run.seed) + " (scenario: " + scenario_name + ")";
   // The copy lives in the run's folder: its material paths are made absolute.
   if (root["materials"] && root["materials"].IsMap())
     for (auto kv : root["materials"]) {

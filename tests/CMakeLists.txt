@@ -71,6 +71,11 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   Resume.KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval
   Resume.SigtermMidRunLeavesAResumableFile
   Resume.FullDiskStopsTheRunAndKeepsTheLastCheckpoint
+  # `mdem sweep`: 9 child runs of 0.4 s each (1.4 s in Release with 2 jobs), and 18 of them, half
+  # under mpirun -n 3 (5 s); each child is a whole sanitized `mdem run`. The smaller sweeps
+  # (a killed child, a rerun, Sa levels, bad files) stay in.
+  Sweep.SerialSweepOfThreeRecordsAtThreeLevels
+  Sweep.MpiRunFilesAreByteIdenticalToTheSerialSweep
 )
 # The tests only exist once gtest_discover_tests has listed them, at ctest time, so the label
 # is set by a file ctest includes after the discovered tests. A name that matches no test is
