@@ -41,6 +41,7 @@
 #include "app/output_path.hpp"
 #include "app/progress.hpp"
 #include "app/sweep_file.hpp"
+#include "h5/file.hpp"
 #include "mdem/input_error.hpp"
 #include "reports/report.hpp"
 #include "reports/sweep_table.hpp"
@@ -457,12 +458,42 @@ void check_sweep_folder(const fs::path& dir, const std::string& sweep_text, bool
     return;
   }
   if (force) {
-    for (const char* name : {"runs", "sweep.h5", "sweep.csv", "sweep.yaml", "sweep.log"}) fs::remove_all(dir / name, ec);
+    for (const char* name : {"runs", "sweep.h5", "sweep.csv", "sweep.yaml", "sweep.log", "period"}) fs::remove_all(dir / name, ec);
     return;
   }
   if (read_text(copy) != sweep_text)
     throw InputError(at + "holds another sweep (its sweep.yaml differs from this one); use another folder, or --force "
                           "to start this one over in it");
+}
+
+// `period: measured`: T₁ from a small-amplitude run of the structure, DIR/period/run.h5 (kept:
+// a rerun of the same sweep reads it again instead of running it).
+double measure_period(const SweepSpec& spec, const fs::path& dir, const std::string& exe) {
+  const fs::path pd = dir / "period";
+  const fs::path h5 = pd / "run.h5";
+  const std::string text = period_run_text(spec);
+  fs::create_directories(pd);
+  bool done = false;
+  std::error_code ec;
+  if (fs::exists(h5, ec) && read_text(pd / "scenario.yaml") == text) try {
+      const h5::File f(h5.string(), h5::File::Mode::read);
+      done = f.attr_int("/meta", "complete").value_or(0) == 1;
+    } catch (const std::exception&) {
+    }
+  if (!done) {
+    write_atomically(pd / "scenario.yaml", text);
+    std::cout << "mdem sweep: measuring T1: " << spec.period_window_text
+              << " of free vibration after a one-cycle ground pulse (0.05 g, 20 ms) in " << pd.string() << std::endl;
+    Child c(exe, pd, false, "off", false, "");
+    const Attempt a = wait_for(c);
+    if (a.signal != 0 || a.exit_status != 0)
+      throw std::runtime_error("intensity.period: measured: the free-vibration run " +
+                               (a.signal ? "died by signal " + std::to_string(a.signal)
+                                         : "ended with exit status " + std::to_string(a.exit_status)) +
+                               "; see " + (pd / "console.txt").string() + ", or give T1");
+  }
+  const h5::File f(h5.string(), h5::File::Mode::read);
+  return free_vibration_period(f.read<double>("/series/time"), f.read<double>("/series/top_displacement"));
 }
 
 #ifdef MDEM_WITH_MPI
@@ -508,7 +539,7 @@ std::string mpi_library_version() {
 
 int sweep_command(const SweepArgs& args) {
   const MpiSession mpi;
-  const SweepSpec spec = read_sweep_file(args.sweep_file);
+  SweepSpec spec = read_sweep_file(args.sweep_file);
   const std::vector<SweepRun> runs = sweep_runs(spec);
   const fs::path dir = fs::absolute(args.output).lexically_normal();
   const std::string exe = self_exe();
@@ -538,6 +569,11 @@ int sweep_command(const SweepArgs& args) {
       std::cerr << "warning: " << (dir / "sweep.log").string() << " cannot be written; the sweep keeps no log\n";
     log->line("mdem " + std::string(MDEM_VERSION) + " sweep" + (args.command_line.empty() ? "" : ": " + args.command_line));
     write_atomically(dir / "sweep.yaml", sweep_text);
+    if (spec.period_measured) {
+      set_period(spec, measure_period(spec, dir, exe));
+      std::cout << fmt::format("mdem sweep: T1 = {:.4g} s (measured, {})", spec.period, (dir / "period/run.h5").string())
+                << std::endl;
+    }
     sweep.emplace(spec, runs, dir);
     sweep->scan();
   } catch (...) {

@@ -169,15 +169,19 @@ SweepSpec read_sweep_file(const std::string& path) {
   }
 
   const Node im = root["intensity"];
-  im.allow_only({"measure", "period", "levels"});
+  im.allow_only({"measure", "period", "period_window", "levels"});
   spec.measure = im["measure"].choice({"PGA", "Sa"}) == "PGA" ? IntensityMeasure::pga : IntensityMeasure::sa;
   if (auto p = im.optional("period")) {
     if (spec.measure == IntensityMeasure::pga) p->fail("expected only with measure: Sa (the period of Sa(T1, 5%))");
-    if (p->text() == "measured")
-      p->fail("`measured` (T1 from a small-amplitude run of the structure) is not available yet; give T1, e.g. 0.5 s");
-    spec.period = p->quantity_between(D::time, 0.01, 10.0, "s", 1.0);
+    if (p->text() == "measured") spec.period_measured = true;
+    else spec.period = p->quantity_between(D::time, 0.01, 10.0, "s", 1.0);
   } else if (spec.measure == IntensityMeasure::sa) {
-    im.fail("missing required key `period` (T1 of Sa(T1, 5%), e.g. 0.5 s)");
+    im.fail("missing required key `period` (T1 of Sa(T1, 5%), e.g. 0.5 s, or measured)");
+  }
+  if (auto w = im.optional("period_window")) {
+    if (!spec.period_measured) w->fail("expected only with period: measured (the length of its free-vibration run)");
+    spec.period_window = w->quantity_between(D::time, 0.01, 100.0, "s", 1.0);
+    spec.period_window_text = w->text();
   }
   const Node levels = im["levels"];
   if (!levels.is_sequence() || levels.items().empty())
@@ -235,7 +239,9 @@ SweepSpec read_sweep_file(const std::string& path) {
     SweepRecord& r = spec.records[k];
     const Node& at = items.empty() ? recs["folder"] : items[k];
     try {
-      r.im_unscaled = intensity(read_motion(ground_motion_of(scenario, r), r.name), spec.measure, spec.period);
+      // A period still to be measured: the record is read (and checked) now, its Sa later.
+      r.im_unscaled = intensity(read_motion(ground_motion_of(scenario, r), r.name),
+                                spec.period_measured ? IntensityMeasure::pga : spec.measure, spec.period);
     } catch (const InputError& e) {
       std::string what = e.what();
       const auto key = what.find("load.ground_motion");
@@ -246,6 +252,73 @@ SweepSpec read_sweep_file(const std::string& path) {
               fmt::format("{:g}", r.im_unscaled) + " g), which no factor scales to a level");
   }
   return spec;
+}
+
+namespace {
+
+// The scenario as a YAML tree with its material paths made absolute (a copy lives elsewhere).
+YAML::Node scenario_with_absolute_paths(const SweepSpec& spec) {
+  const fs::path folder = fs::path(spec.scenario).parent_path();
+  YAML::Node root = YAML::LoadFile(spec.scenario);
+  if (root["materials"] && root["materials"].IsMap())
+    for (auto kv : root["materials"]) {
+      YAML::Node v = kv.second;
+      if (v.IsScalar()) root["materials"][kv.first.as<std::string>()] = absolute_from(folder, v.as<std::string>());
+      else if (v.IsMap() && v["file"] && v["file"].IsScalar()) v["file"] = absolute_from(folder, v["file"].as<std::string>());
+    }
+  return root;
+}
+
+std::string emitted(const YAML::Node& root) {
+  YAML::Emitter e;
+  e << root;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace
+
+std::string period_run_text(const SweepSpec& spec) {
+  YAML::Node root = scenario_with_absolute_paths(spec);
+  const std::string scenario_name = root["name"] ? root["name"].as<std::string>() : fs::path(spec.scenario).stem().string();
+  root["name"] = "sweep period run: free vibration after a ground pulse (scenario: " + scenario_name + ")";
+  YAML::Node gm(YAML::NodeType::Map);
+  gm["apply"] = "support";
+  gm["kind"] = "sine";
+  gm["amplitude"] = "0.05 g";
+  gm["period"] = "20 ms";
+  gm["cycles"] = 1;
+  root["load"]["ground_motion"] = gm;
+  root["seed"] = spec.seeds.front();
+  root["duration"] = spec.period_window_text;
+  return "# mdem sweep " + fs::path(spec.file).filename().string() + ": T1 of " + fs::path(spec.scenario).filename().string() +
+         " from its free vibration after a one-cycle ground pulse\n" + emitted(root);
+}
+
+double free_vibration_period(const std::vector<double>& time, const std::vector<double>& top) {
+  const std::size_t n = std::min(time.size(), top.size());
+  if (n < 4) throw InputError("intensity.period: measured: the free-vibration run wrote " + std::to_string(n) + " samples; expected more");
+  const double t0 = time.front() + 0.1 * (time[n - 1] - time.front());
+  std::size_t first = 0;
+  while (first < n && time[first] < t0) ++first;
+  double mean = 0.0;
+  for (std::size_t k = first; k < n; ++k) mean += top[k];
+  mean /= static_cast<double>(n - first);
+  std::vector<double> up;  // times of upward crossings of the mean, interpolated
+  for (std::size_t k = first + 1; k < n; ++k) {
+    const double a = top[k - 1] - mean, b = top[k] - mean;
+    if (a < 0.0 && b >= 0.0) up.push_back(time[k - 1] + (time[k] - time[k - 1]) * (-a / (b - a)));
+  }
+  if (up.size() < 3)
+    throw InputError(fmt::format("intensity.period: measured: the top of the structure crossed its mean {} time(s) upwards "
+                                 "in {:g} s of free vibration; expected at least 3 (a longer period_window, or give T1)",
+                                 up.size(), time[n - 1] - t0));
+  return (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+}
+
+void set_period(SweepSpec& spec, double period) {
+  spec.period = period;
+  const YAML::Node scenario = YAML::LoadFile(spec.scenario);
+  for (SweepRecord& r : spec.records) r.im_unscaled = intensity(read_motion(ground_motion_of(scenario, r), r.name), spec.measure, period);
 }
 
 std::vector<SweepRun> sweep_runs(const SweepSpec& spec) {
@@ -260,8 +333,7 @@ std::vector<SweepRun> sweep_runs(const SweepSpec& spec) {
 PreparedRun prepare_run(const SweepSpec& spec, const SweepRun& run) {
   const SweepRecord& record = spec.records[run.record];
   const double level = spec.levels[run.level];
-  const fs::path folder = fs::path(spec.scenario).parent_path();
-  YAML::Node root = YAML::LoadFile(spec.scenario);
+  YAML::Node root = scenario_with_absolute_paths(spec);
   PreparedRun out;
   YAML::Node gm = ground_motion_of(root, record);
   if (spec.measure == IntensityMeasure::pga) {
@@ -280,18 +352,9 @@ PreparedRun prepare_run(const SweepSpec& spec, const SweepRun& run) {
   const std::string scenario_name = root["name"] ? root["name"].as<std::string>() : fs::path(spec.scenario).stem().string();
   root["name"] = "sweep run " + run.name + ": " + fs::path(record.path).filename().string() + ", " + out.scaling +
                  ", seed " + std::to_string(run.seed) + " (scenario: " + scenario_name + ")";
-  // The copy lives in the run's folder: its material paths are made absolute.
-  if (root["materials"] && root["materials"].IsMap())
-    for (auto kv : root["materials"]) {
-      YAML::Node v = kv.second;
-      if (v.IsScalar()) root["materials"][kv.first.as<std::string>()] = absolute_from(folder, v.as<std::string>());
-      else if (v.IsMap() && v["file"] && v["file"].IsScalar()) v["file"] = absolute_from(folder, v["file"].as<std::string>());
-    }
-  YAML::Emitter e;
-  e << root;
   out.scenario_text = "# mdem sweep " + fs::path(spec.file).filename().string() + ": run " + run.name + " of " +
                       fs::path(spec.scenario).filename().string() + ", record " + fs::path(record.path).filename().string() +
-                      ", " + out.scaling + ", seed " + std::to_string(run.seed) + "\n" + e.c_str() + "\n";
+                      ", " + out.scaling + ", seed " + std::to_string(run.seed) + "\n" + emitted(root);
   return out;
 }
 

@@ -25,7 +25,12 @@ struct SweepSpec {
   std::string scenario_as_given;  // as written in sweep.yaml
   std::vector<SweepRecord> records;
   IntensityMeasure measure = IntensityMeasure::pga;
-  double period = 0.0;            // T₁ [s] of Sa(T₁, 5%); 0 for PGA
+  double period = 0.0;            // T₁ [s] of Sa(T₁, 5%); 0 for PGA (and until measured)
+  // `period: measured`: T₁ from a small-amplitude run of the structure (free vibration after a
+  // one-cycle ground pulse), `period_window` long [s]; then set_period() once it is known.
+  bool period_measured = false;
+  double period_window = 2.0;
+  std::string period_window_text = "2 s";
   std::vector<double> levels;     // target intensities [g], in the order given
   std::vector<int> seeds{1};      // packing seeds
   std::string duration;           // each run's duration as written ("2 s"); empty: the scenario's
@@ -37,6 +42,20 @@ struct SweepSpec {
 // load.ground_motion would (so that a bad record stops the sweep before its first run). Any
 // problem is an mdem::InputError "sweep.yaml:line:column: key: ...".
 SweepSpec read_sweep_file(const std::string& path);
+
+// The scenario copy of the period measurement: the structure, seed spec.seeds[0], under a
+// one-cycle sine pulse of the ground (0.05 g, 20 ms) and then free vibration for
+// period_window. Paths made absolute, as for the runs.
+std::string period_run_text(const SweepSpec& spec);
+
+// T₁ from that run's series (time, top displacement relative to the ground [m]): the mean time
+// between upward zero crossings of the top displacement about its mean, after the pulse (the
+// first 10% of the window left out). InputError when it crosses fewer than 3 times (no swing
+// seen: a longer period_window, or a structure that does not sway).
+double free_vibration_period(const std::vector<double>& time, const std::vector<double>& top_displacement);
+
+// Sets T₁ and the records' own Sa(T₁, 5%) (after a measured period).
+void set_period(SweepSpec& spec, double period);
 
 // One (record, level, seed): its folder name under DIR/runs/, e.g. "ElCentro1940_IELC180_l0.3_s1".
 struct SweepRun {

@@ -272,3 +272,48 @@ TEST(Sweep, SpectralAccelerationLevels) {
   for (const auto& row : t.rows) EXPECT_NEAR(row.im / row.level, 1.0, 0.01) << row.run;
   EXPECT_NE(read_text(dir / "out/runs/LOMAP-A02043_l0.6_s1/scenario.yaml").find("scale: "), std::string::npos);
 }
+
+// `period: measured`: T1 is the free-vibration period of the structure after a small ground
+// pulse, here checked against the peak of the top displacement's Fourier amplitude (another
+// method on the same series: a single-mode decay peaks within a fraction of the 1/0.9 s ≈ 1.1 Hz
+// resolution, searched on a 0.05 Hz grid; 3% at the block's ~38 Hz). The rows' Sa is then taken
+// at that T1, and a rerun reads the kept measurement instead of running it again.
+TEST(Sweep, MeasuredPeriodIsTheFreeVibrationPeriod) {
+  const ScratchDir dir;
+  write_block(dir);
+  std::ofstream(dir / "sweep.yaml") << "scenario: block.yaml\n"
+                                       "records: [" + kData + "ElCentro1940_IELC180.AT2]\n"
+                                       "intensity: {measure: Sa, period: measured, period_window: 1 s, levels: [0.3 g, 0.6 g]}\n"
+                                       "duration: 0.05 s\n";
+  const std::string cmd = "sweep " + (dir / "sweep.yaml").string() + " -o " + (dir / "out").string();
+  const auto r = run_cli(dir, cmd);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("measuring T1"), std::string::npos) << r.out;
+  const auto t = mdem::reports::read_sweep_table((dir / "out").string());
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& row : t.rows) EXPECT_NEAR(row.im / row.level, 1.0, 0.01);
+  const mdem::h5::File f((dir / "out/period/run.h5").string(), mdem::h5::File::Mode::read);
+  const auto time = f.read<double>("/series/time");
+  const auto top = f.read<double>("/series/top_displacement");
+  ASSERT_GT(time.size(), 100u);
+  std::size_t first = 0;
+  while (time[first] < 0.1) ++first;
+  double mean = 0.0;
+  for (std::size_t k = first; k < top.size(); ++k) mean += top[k];
+  mean /= static_cast<double>(top.size() - first);
+  double best = 0.0, f_peak = 0.0;
+  for (double freq = 1.0; freq < 200.0; freq += 0.05) {
+    double re = 0.0, im = 0.0;
+    for (std::size_t k = first; k < top.size(); ++k) {
+      re += (top[k] - mean) * std::cos(2 * M_PI * freq * time[k]);
+      im += (top[k] - mean) * std::sin(2 * M_PI * freq * time[k]);
+    }
+    if (re * re + im * im > best) best = re * re + im * im, f_peak = freq;
+  }
+  ASSERT_GT(f_peak, 0.0);
+  EXPECT_NEAR(t.period * f_peak, 1.0, 0.03) << "T1 " << t.period << " s, Fourier peak " << f_peak << " Hz";
+  const auto again = run_cli(dir, cmd);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.out.find("measuring T1"), std::string::npos) << again.out;
+  EXPECT_EQ(mdem::reports::read_sweep_table((dir / "out").string()).period, t.period);
+}
