@@ -241,24 +241,18 @@ class MpiSession {
 #ifdef MDEM_WITH_MPI
 constexpr int kTagAsk = 1;  // worker → rank 0: {job done or -1, exit status, signal, wall s}
 constexpr int kTagJob = 2;  // rank 0 → worker: {job or kStop / kWait, resume 0/1, attempt}
+constexpr int kTagName = 3;  // rank 0 → worker, after a job: its folder name under DIR/runs/
+constexpr int kMaxName = 1024;
 #endif
 constexpr int kStop = -1;
 constexpr int kWait = -2;
 
-struct JobState {
-  PreparedRun prepared;
-  int attempts = 0;
-  bool resume = false;     // the next attempt continues from a checkpoint
-  bool retried = false;
-  double wall = 0.0;       // s, all attempts
-  std::optional<reports::SweepRow> row;
-};
 
-// The sweep as rank 0 (or a machine without MPI) runs it.
+// The sweep as rank 0 (or a machine without MPI) runs it. Runs are jobs in the order they were
+// made: all at once for levels, one after another per record and seed for a hunt.
 class Sweep {
  public:
-  Sweep(const SweepSpec& spec, std::vector<SweepRun> runs, fs::path dir)
-      : spec_(spec), runs_(std::move(runs)), dir_(std::move(dir)), jobs_(runs_.size()) {
+  Sweep(const SweepSpec& spec, fs::path dir) : spec_(spec), dir_(std::move(dir)) {
     table_.scenario = spec.scenario_as_given;
     table_.intensity_measure = measure_name(spec.measure);
     table_.period = spec.period;
@@ -266,40 +260,18 @@ class Sweep {
         fmt::format("max drift > {:g}% or the run stopped unstable or its damage state is collapse", spec.collapse_drift * 100.0);
   }
 
-  fs::path run_dir(std::size_t job) const { return dir_ / "runs" / runs_[job].name; }
-  const std::string& name(std::size_t job) const { return runs_[job].name; }
+  fs::path run_dir(std::size_t job) const { return dir_ / "runs" / jobs_[job].run.name; }
+  const std::string& name(std::size_t job) const { return jobs_[job].run.name; }
 
-  // Prepares every run's scenario copy; keeps the rows of runs an earlier sweep finished.
+  // The first runs (all of them for levels); the rows of runs an earlier sweep finished are
+  // kept, and a hunt goes on from them.
   void scan() {
-    std::map<std::string, double> earlier_wall;
     std::error_code ec;
     if (fs::exists(dir_ / "sweep.h5", ec)) try {
-        for (const auto& r : reports::read_sweep_table(dir_.string()).rows) earlier_wall[r.run] = r.wall_time;
+        for (const auto& r : reports::read_sweep_table(dir_.string()).rows) earlier_wall_[r.run] = r.wall_time;
       } catch (const std::exception&) {
       }
-    for (std::size_t j = 0; j < jobs_.size(); ++j) {
-      JobState& js = jobs_[j];
-      js.prepared = prepare_run(spec_, runs_[j]);
-      const fs::path rd = run_dir(j);
-      const fs::path h5 = rd / "run.h5";
-      std::optional<std::string> done;
-      if (fs::exists(h5, ec)) try {
-          const reports::RunDamage d = reports::run_damage(h5.string());
-          if (d.complete) done = "finished";
-          else if (d.status.rfind("unstable", 0) == 0) done = "unstable";
-        } catch (const std::exception&) {
-        }
-      if (done) {
-        const auto w = earlier_wall.find(relative_h5(j));
-        js.wall = w == earlier_wall.end() ? 0.0 : w->second;
-        js.row = make_row(j, *done, !fs::exists(rd / "summary.json", ec));
-        ++kept_;
-        continue;
-      }
-      fs::create_directories(rd);
-      write_atomically(rd / "scenario.yaml", js.prepared.scenario_text);
-      pending_.push_back(j);
-    }
+    for (const SweepRun& run : sweep_runs(spec_)) add(run);
   }
 
   std::size_t kept() const { return kept_; }
@@ -330,11 +302,10 @@ class Sweep {
 
   // A child has ended: its row, or a second attempt.
   void ended(std::size_t j, const Attempt& a, const std::string& where) {
-    JobState& js = jobs_[j];
-    js.wall += a.wall;
+    jobs_[j].wall += a.wall;
     const Outcome o = classify(a);
-    if (o == Outcome::died && js.attempts < 2) {
-      js.retried = true;
+    if (o == Outcome::died && jobs_[j].attempts < 2) {
+      jobs_[j].retried = true;
       const std::string how =
           a.signal != 0 ? fmt::format("died by signal {} ({})", a.signal, ::strsignal(a.signal)) : "was stopped (exit 3)";
       std::cerr << "mdem sweep: run " << name(j) << where << " " << how << " after " << fmt::format("{:.1f}", a.wall)
@@ -350,19 +321,28 @@ class Sweep {
     if (o == Outcome::failed)
       std::cerr << "mdem sweep: run " << name(j) << where << " failed (exit status " << a.exit_status << "; see "
                 << (run_dir(j) / "console.txt").string() << ")\n";
-    js.row = make_row(j, status, true);
+    jobs_[j].row = make_row(j, status, true);
     ++done_now_;
-    if (js.row->status == "failed") ++failed_;
-    if (js.row->status == "unstable") ++unstable_;
-    if (js.retried) ++retried_;
+    if (jobs_[j].row->status == "failed") ++failed_;
+    if (jobs_[j].retried) ++retried_;
+    const reports::SweepRow r = *jobs_[j].row;
+    const std::string run_name = name(j);  // jobs_ may grow in continue_hunt
+    const bool retried = jobs_[j].retried;
+    const double wall = jobs_[j].wall;
+    continue_hunt(j);
     write_table();
     const std::size_t done = kept_ + done_now_, left = jobs_.size() - done;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    const reports::SweepRow& r = *js.row;
-    std::cerr << fmt::format("mdem sweep: {}/{} runs done, {} failed; {} {}{} in {:.1f} s: IM {:.3g} g, max drift {:.3g} %, {}{}{}",
-                             done, jobs_.size(), failed_, name(j), r.status, js.retried ? " (retried)" : "", js.wall, r.im,
-                             r.max_drift * 100.0, r.damage_state.empty() ? "-" : r.damage_state, r.collapse ? ", collapse" : "",
-                             left > 0 ? ", ETA " + clock_text(elapsed / static_cast<double>(done_now_) * static_cast<double>(left)) : "")
+    // A hunt does not know its total in advance: "so far", and no ETA.
+    const std::string count = spec_.hunt ? fmt::format("{} runs done ({} made so far)", done, jobs_.size())
+                                         : fmt::format("{}/{} runs done", done, jobs_.size());
+    std::cerr << fmt::format("mdem sweep: {}, {} failed; {} {}{} in {:.1f} s: IM {:.3g} g, max drift {:.3g} %, {}{}{}",
+                             count, failed_, run_name, r.status, retried ? " (retried)" : "",
+                             wall, r.im, r.max_drift * 100.0, r.damage_state.empty() ? "-" : r.damage_state,
+                             r.collapse ? ", collapse" : "",
+                             left > 0 && !spec_.hunt
+                                 ? ", ETA " + clock_text(elapsed / static_cast<double>(done_now_) * static_cast<double>(left))
+                                 : "")
               << std::endl;
   }
 
@@ -372,10 +352,19 @@ class Sweep {
     return true;
   }
 
+  // Rows in the order record, level, seed (for levels: the order the jobs were made in).
   void write_table() {
-    table_.rows.clear();
+    std::vector<const JobState*> done;
     for (const auto& js : jobs_)
-      if (js.row) table_.rows.push_back(*js.row);
+      if (js.row) done.push_back(&js);
+    std::stable_sort(done.begin(), done.end(), [&](const JobState* a, const JobState* b) {
+      if (a->run.record != b->run.record) return a->run.record < b->run.record;
+      if (!spec_.hunt) return false;  // as made: the levels and seeds in the order given
+      if (a->run.level != b->run.level) return a->run.level < b->run.level;
+      return a->run.seed < b->run.seed;
+    });
+    table_.rows.clear();
+    for (const JobState* js : done) table_.rows.push_back(*js->row);
     reports::write_sweep_table(dir_.string(), table_);
   }
 
@@ -393,6 +382,59 @@ class Sweep {
   }
 
  private:
+  struct JobState {
+    SweepRun run;
+    PreparedRun prepared;
+    int attempts = 0;
+    bool resume = false;  // the next attempt continues from a checkpoint
+    bool retried = false;
+    double wall = 0.0;    // s, all attempts
+    std::optional<reports::SweepRow> row;
+  };
+
+  // A new job: kept when an earlier sweep finished it (and then a hunt goes on at once), else
+  // its scenario copy is written and it waits for a slot.
+  void add(const SweepRun& run) {
+    const std::size_t j = jobs_.size();
+    jobs_.push_back({});
+    jobs_[j].run = run;
+    jobs_[j].prepared = prepare_run(spec_, run);
+    const fs::path rd = run_dir(j);
+    const fs::path h5 = rd / "run.h5";
+    std::error_code ec;
+    std::optional<std::string> done;
+    if (fs::exists(h5, ec)) try {
+        const reports::RunDamage d = reports::run_damage(h5.string());
+        if (d.complete) done = "finished";
+        else if (d.status.rfind("unstable", 0) == 0) done = "unstable";
+      } catch (const std::exception&) {
+      }
+    if (done) {
+      const auto w = earlier_wall_.find(relative_h5(j));
+      jobs_[j].wall = w == earlier_wall_.end() ? 0.0 : w->second;
+      jobs_[j].row = make_row(j, *done, !fs::exists(rd / "summary.json", ec));
+      ++kept_;
+      continue_hunt(j);
+      return;
+    }
+    fs::create_directories(rd);
+    write_atomically(rd / "scenario.yaml", jobs_[j].prepared.scenario_text);
+    pending_.push_back(j);
+  }
+
+  // After a row of a hunt: the next level of its record and seed, if the hunt goes on.
+  void continue_hunt(std::size_t j) {
+    if (!spec_.hunt) return;
+    const SweepRun run = jobs_[j].run;
+    std::vector<std::pair<double, bool>> so_far;
+    for (const auto& js : jobs_)
+      if (js.run.record == run.record && js.run.seed == run.seed) {
+        if (!js.row) return;  // cannot happen: one run at a time per record and seed
+        so_far.emplace_back(js.run.level, js.row->collapse);
+      }
+    if (const auto level = next_hunt_level(*spec_.hunt, so_far)) add(sweep_run(spec_, run.record, *level, run.seed));
+  }
+
   std::string relative_h5(std::size_t j) const { return "runs/" + name(j) + "/run.h5"; }
   bool has_checkpoint(std::size_t j) const {
     try {
@@ -406,9 +448,9 @@ class Sweep {
   reports::SweepRow make_row(std::size_t j, const std::string& status, bool write_summary) {
     const JobState& js = jobs_[j];
     reports::SweepRow r;
-    r.record = spec_.records[runs_[j].record].name;
-    r.level = spec_.levels[runs_[j].level];
-    r.seed = runs_[j].seed;
+    r.record = spec_.records[js.run.record].name;
+    r.level = js.run.level;
+    r.seed = js.run.seed;
     r.im = js.prepared.im;
     r.status = status;
     r.wall_time = js.wall;
@@ -433,12 +475,12 @@ class Sweep {
   }
 
   const SweepSpec& spec_;
-  std::vector<SweepRun> runs_;
   fs::path dir_;
   std::vector<JobState> jobs_;
   std::deque<std::size_t> pending_;
+  std::map<std::string, double> earlier_wall_;  // run → wall time, from the table of an earlier sweep
   reports::SweepTable table_;
-  std::size_t kept_ = 0, done_now_ = 0, failed_ = 0, unstable_ = 0, retried_ = 0;
+  std::size_t kept_ = 0, done_now_ = 0, failed_ = 0, retried_ = 0;
   Clock::time_point start_ = Clock::now();
 };
 
@@ -497,8 +539,7 @@ double measure_period(const SweepSpec& spec, const fs::path& dir, const std::str
 }
 
 #ifdef MDEM_WITH_MPI
-void worker_loop(const std::string& exe, const fs::path& dir, const std::vector<SweepRun>& runs,
-                 const std::string& checkpoint_every, int rank) {
+void worker_loop(const std::string& exe, const fs::path& dir, const std::string& checkpoint_every) {
   double ask[4] = {-1.0, 0.0, 0.0, 0.0};
   while (true) {
     MPI_Send(ask, 4, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
@@ -510,14 +551,15 @@ void worker_loop(const std::string& exe, const fs::path& dir, const std::vector<
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       continue;
     }
-    const std::size_t j = static_cast<std::size_t>(job[0]);
-    Child c(exe, dir / "runs" / runs[j].name, job[1] == 1, checkpoint_every, job[2] == 1, runs[j].name);
+    char name[kMaxName] = {};
+    MPI_Recv(name, kMaxName, MPI_CHAR, 0, kTagName, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const std::string run(name, strnlen(name, kMaxName));
+    Child c(exe, dir / "runs" / run, job[1] == 1, checkpoint_every, job[2] == 1, run);
     const Attempt a = wait_for(c);
-    ask[0] = static_cast<double>(j);
+    ask[0] = static_cast<double>(job[0]);
     ask[1] = a.exit_status;
     ask[2] = a.signal;
     ask[3] = a.wall;
-    (void)rank;
   }
 }
 #endif
@@ -540,7 +582,6 @@ std::string mpi_library_version() {
 int sweep_command(const SweepArgs& args) {
   const MpiSession mpi;
   SweepSpec spec = read_sweep_file(args.sweep_file);
-  const std::vector<SweepRun> runs = sweep_runs(spec);
   const fs::path dir = fs::absolute(args.output).lexically_normal();
   const std::string exe = self_exe();
   if (mpi.active() && args.jobs > 0)
@@ -549,7 +590,7 @@ int sweep_command(const SweepArgs& args) {
 #ifdef MDEM_WITH_MPI
   if (mpi.active() && mpi.rank() != 0) {
     if (!mpi.broadcast_ok(true)) return 2;  // rank 0 said why
-    worker_loop(exe, dir, runs, spec.checkpoint_every, mpi.rank());
+    worker_loop(exe, dir, spec.checkpoint_every);
     return 0;
   }
 #endif
@@ -574,7 +615,7 @@ int sweep_command(const SweepArgs& args) {
       std::cout << fmt::format("mdem sweep: T1 = {:.4g} s (measured, {})", spec.period, (dir / "period/run.h5").string())
                 << std::endl;
     }
-    sweep.emplace(spec, runs, dir);
+    sweep.emplace(spec, dir);
     sweep->scan();
   } catch (...) {
     mpi.broadcast_ok(false);
@@ -583,14 +624,19 @@ int sweep_command(const SweepArgs& args) {
   mpi.broadcast_ok(true);
 
   const int slots = mpi.active() ? 1 : (args.jobs > 0 ? args.jobs : solver::usable_cores().count);
-  std::cout << "mdem sweep: " << runs.size() << " runs (" << spec.records.size() << " records x " << spec.levels.size()
-            << " levels x " << spec.seeds.size() << " seeds) of " << spec.scenario << "\n  "
+  const std::string what =
+      spec.hunt ? fmt::format("hunt and fill: {} records x {} seeds, from {:g} g by {:g} g up to {:g} g, then {} fills",
+                              spec.records.size(), spec.seeds.size(), spec.hunt->start, spec.hunt->step, spec.hunt->max,
+                              spec.hunt->fill)
+                : fmt::format("{} runs ({} records x {} levels x {} seeds)", sweep->total(), spec.records.size(),
+                              spec.levels.size(), spec.seeds.size());
+  std::cout << "mdem sweep: " << what << " of " << spec.scenario << "\n  "
             << (sweep->kept() > 0 ? std::to_string(sweep->kept()) + " finished earlier (kept), " : "")
-            << runs.size() - sweep->kept() << " to run; "
+            << sweep->total() - sweep->kept() << " to run" << (spec.hunt ? " so far" : "") << "; "
             << (mpi.active() ? std::to_string(mpi.size()) + " MPI ranks, one run each at a time"
                              : std::to_string(slots) + " at a time on this machine")
             << "; into " << dir.string() << std::endl;
-  if (sweep->kept() == runs.size()) sweep->write_table();
+  if (sweep->kept() > 0) sweep->write_table();
 
   std::vector<std::pair<std::size_t, Child>> local;
   std::map<int, std::size_t> remote;  // rank → its run
@@ -644,6 +690,11 @@ int sweep_command(const SweepArgs& args) {
           --workers_left;
         }
         MPI_Send(job, 3, MPI_INT, from, kTagJob, MPI_COMM_WORLD);
+        if (job[0] >= 0) {
+          const std::string& n = sweep->name(static_cast<std::size_t>(job[0]));
+          if (n.size() >= static_cast<std::size_t>(kMaxName)) throw std::runtime_error("run name too long: " + n);
+          MPI_Send(n.c_str(), static_cast<int>(n.size()) + 1, MPI_CHAR, from, kTagName, MPI_COMM_WORLD);
+        }
         busy = true;
       }
     }

@@ -169,7 +169,7 @@ SweepSpec read_sweep_file(const std::string& path) {
   }
 
   const Node im = root["intensity"];
-  im.allow_only({"measure", "period", "period_window", "levels"});
+  im.allow_only({"measure", "period", "period_window", "levels", "hunt"});
   spec.measure = im["measure"].choice({"PGA", "Sa"}) == "PGA" ? IntensityMeasure::pga : IntensityMeasure::sa;
   if (auto p = im.optional("period")) {
     if (spec.measure == IntensityMeasure::pga) p->fail("expected only with measure: Sa (the period of Sa(T1, 5%))");
@@ -183,10 +183,30 @@ SweepSpec read_sweep_file(const std::string& path) {
     spec.period_window = w->quantity_between(D::time, 0.01, 100.0, "s", 1.0);
     spec.period_window_text = w->text();
   }
-  const Node levels = im["levels"];
-  if (!levels.is_sequence() || levels.items().empty())
+  if (im.has("hunt") == im.has("levels"))
+    im.fail(std::string("expected either `levels` (a list of intensities) or `hunt` ({start, step, max}), ") +
+            (im.has("hunt") ? "not both" : "got neither"));
+  if (auto h = im.optional("hunt")) {
+    if (!h->is_map()) h->fail("expected {start: 0.1 g, step: 0.1 g, max: 2 g, fill: 2}");
+    h->allow_only({"start", "step", "max", "fill"});
+    SweepSpec::Hunt hunt;
+    hunt.start = (*h)["start"].quantity_positive(D::acceleration) / standard_gravity;
+    hunt.step = (*h)["step"].quantity_positive(D::acceleration) / standard_gravity;
+    hunt.max = (*h)["max"].quantity_positive(D::acceleration) / standard_gravity;
+    if (hunt.max < hunt.start) (*h)["max"].fail("expected at least start (" + (*h)["start"].text() + ")");
+    if ((hunt.max - hunt.start) / hunt.step > 1000)
+      (*h)["step"].fail("expected at most 1000 steps from start to max, got " + fmt::format("{:.0f}", (hunt.max - hunt.start) / hunt.step));
+    if (auto f = h->optional("fill")) {
+      const int64_t n = f->integer();
+      if (n < 0 || n > 20) f->fail("expected a whole number from 0 to 20");
+      hunt.fill = static_cast<int>(n);
+    }
+    spec.hunt = hunt;
+  }
+  const Node levels = spec.hunt ? im : im["levels"];
+  if (!spec.hunt && (!levels.is_sequence() || levels.items().empty()))
     levels.fail("expected a list of intensities, e.g. [0.1 g, 0.2 g, 0.4 g]");
-  for (const Node& l : levels.items()) {
+  for (const Node& l : spec.hunt ? std::vector<Node>{} : levels.items()) {
     const double g = l.quantity_positive(D::acceleration) / standard_gravity;
     for (double earlier : spec.levels)
       if (level_text(earlier) == level_text(g)) l.fail("expected each level once, got " + l.text() + " again");
@@ -321,18 +341,48 @@ void set_period(SweepSpec& spec, double period) {
   for (SweepRecord& r : spec.records) r.im_unscaled = intensity(read_motion(ground_motion_of(scenario, r), r.name), spec.measure, period);
 }
 
+SweepRun sweep_run(const SweepSpec& spec, std::size_t record, double level, int seed) {
+  return {spec.records[record].name + "_l" + level_text(level) + "_s" + std::to_string(seed), record, level, seed};
+}
+
 std::vector<SweepRun> sweep_runs(const SweepSpec& spec) {
   std::vector<SweepRun> runs;
+  const std::vector<double> levels = spec.hunt ? std::vector<double>{spec.hunt->start} : spec.levels;
   for (std::size_t r = 0; r < spec.records.size(); ++r)
-    for (std::size_t l = 0; l < spec.levels.size(); ++l)
-      for (int seed : spec.seeds)
-        runs.push_back({spec.records[r].name + "_l" + level_text(spec.levels[l]) + "_s" + std::to_string(seed), r, l, seed});
+    for (double level : levels)
+      for (int seed : spec.seeds) runs.push_back(sweep_run(spec, r, level, seed));
   return runs;
+}
+
+std::optional<double> next_hunt_level(const SweepSpec::Hunt& hunt, const std::vector<std::pair<double, bool>>& so_far) {
+  std::size_t first_collapse = so_far.size();
+  for (std::size_t k = 0; k < so_far.size(); ++k)
+    if (so_far[k].second) {
+      first_collapse = k;
+      break;
+    }
+  if (first_collapse == so_far.size()) {  // hunting: the next step up, as a multiple (no drift of sums)
+    const double next = hunt.start + static_cast<double>(so_far.size()) * hunt.step;
+    if (next > hunt.max * (1 + 1e-9)) return std::nullopt;
+    return next;
+  }
+  const std::size_t fills = so_far.size() - first_collapse - 1;
+  if (static_cast<int>(fills) >= hunt.fill) return std::nullopt;
+  double hi = 0.0, lo = 0.0;
+  bool any = false;
+  for (const auto& [level, collapsed] : so_far)
+    if (collapsed && (!any || level < hi)) hi = level, any = true;
+  for (const auto& [level, collapsed] : so_far)
+    if (!collapsed && level < hi) lo = std::max(lo, level);
+  const double mid = 0.5 * (lo + hi);
+  // Two levels that print alike name one run folder: the fill is as fine as it can be told.
+  if (level_text(mid) == level_text(lo) || level_text(mid) == level_text(hi)) return std::nullopt;
+  return mid;
 }
 
 PreparedRun prepare_run(const SweepSpec& spec, const SweepRun& run) {
   const SweepRecord& record = spec.records[run.record];
-  const double level = spec.levels[run.level];
+  const double level = run.level;
   YAML::Node root = scenario_with_absolute_paths(spec);
   PreparedRun out;
   YAML::Node gm = ground_motion_of(root, record);

@@ -3,6 +3,7 @@
 // knows the sweep file's YAML, and the one that writes each run's scenario copy.
 #pragma once
 #include <string>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -31,7 +32,15 @@ struct SweepSpec {
   bool period_measured = false;
   double period_window = 2.0;
   std::string period_window_text = "2 s";
-  std::vector<double> levels;     // target intensities [g], in the order given
+  std::vector<double> levels;     // target intensities [g], in the order given (empty with hunt)
+  // Hunt and fill (Vamvatsikos & Cornell 2004), instead of levels: per record and seed, runs at
+  // start, start + step, ... until one collapses (or max is passed), then `fill` more runs, each
+  // halfway between the highest level that stood and the lowest that collapsed [g].
+  struct Hunt {
+    double start = 0.0, step = 0.0, max = 0.0;
+    int fill = 2;
+  };
+  std::optional<Hunt> hunt;
   std::vector<int> seeds{1};      // packing seeds
   std::string duration;           // each run's duration as written ("2 s"); empty: the scenario's
   double collapse_drift = 0.10;   // max drift ratio beyond which a run counts as collapsed
@@ -61,11 +70,16 @@ void set_period(SweepSpec& spec, double period);
 struct SweepRun {
   std::string name;
   std::size_t record = 0;
-  std::size_t level = 0;
+  double level = 0.0;  // [g]
   int seed = 0;
 };
-// All runs, record by record, then level, then seed: the order of the sweep table's rows.
+SweepRun sweep_run(const SweepSpec& spec, std::size_t record, double level, int seed);
+// All runs, record by record, then level, then seed: the order of the sweep table's rows. With
+// hunt: the first run of each record and seed (the others follow from their outcomes).
 std::vector<SweepRun> sweep_runs(const SweepSpec& spec);
+// Hunt and fill: the next level of one record and seed after the runs so far (levels in the
+// order they were run, and whether each collapsed), or none when the hunt is over.
+std::optional<double> next_hunt_level(const SweepSpec::Hunt& hunt, const std::vector<std::pair<double, bool>>& so_far);
 
 // The scenario copy a run runs (its record, scaling, seed and duration substituted; paths
 // made absolute, so that the copy runs from its own folder), and the intensity of the scaled

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sweep_file.hpp"
 #include "h5/file.hpp"
 #include "mdem/constants.hpp"
 #include "reports/sweep_table.hpp"
@@ -316,4 +317,60 @@ TEST(Sweep, MeasuredPeriodIsTheFreeVibrationPeriod) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(again.out.find("measuring T1"), std::string::npos) << again.out;
   EXPECT_EQ(mdem::reports::read_sweep_table((dir / "out").string()).period, t.period);
+}
+
+// Hunt and fill, the rule alone: up by `step` from `start` until a run collapses (or `max` is
+// passed), then `fill` runs halfway between the highest level that stood and the lowest that fell.
+TEST(Sweep, HuntLevelsStepUpThenBisect) {
+  const mdem::app::SweepSpec::Hunt h{0.2, 0.2, 1.0, 2};
+  using Runs = std::vector<std::pair<double, bool>>;
+  EXPECT_DOUBLE_EQ(*mdem::app::next_hunt_level(h, Runs{}), 0.2);
+  EXPECT_DOUBLE_EQ(*mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}}), 0.6000000000000001);
+  // 0.2·5 = 1.0 is max itself (kept, within rounding); the next is past it: no collapse up to max.
+  EXPECT_NEAR(*mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}, {0.6, false}, {0.8, false}}), 1.0, 1e-12);
+  EXPECT_FALSE(mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}, {0.6, false}, {0.8, false}, {1.0, false}}));
+  // Collapse at 0.6: fill at 0.5, then (it stood) at 0.55, then done.
+  EXPECT_DOUBLE_EQ(*mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}, {0.6, true}}), 0.5);
+  EXPECT_DOUBLE_EQ(*mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}, {0.6, true}, {0.5, false}}), 0.55);
+  EXPECT_FALSE(mdem::app::next_hunt_level(h, Runs{{0.2, false}, {0.4, false}, {0.6, true}, {0.5, false}, {0.55, true}}));
+  // The first level collapses: the fill goes down towards zero.
+  EXPECT_DOUBLE_EQ(*mdem::app::next_hunt_level(h, Runs{{0.2, true}}), 0.1);
+}
+
+// The hunt end to end: each record's runs follow the rule from their own outcomes, the table is
+// sorted by level within a record, and a rerun keeps every run (nothing new is made).
+TEST(Sweep, HuntAndFillRunsEachRecordUntilItCollapses) {
+  const ScratchDir dir;
+  write_block(dir);
+  // A drift limit the block passes under strong shaking within 0.25 s (its drift at 3 g is ~6e-5).
+  std::ofstream(dir / "sweep.yaml") << "scenario: block.yaml\n"
+                                       "records: [" + kData + "ElCentro1940_IELC180.AT2, " + kData + "LOMAP-A02043.at2]\n"
+                                       "intensity: {measure: PGA, hunt: {start: 1 g, step: 2 g, max: 9 g, fill: 2}}\n"
+                                       "duration: 0.25 s\n"
+                                       "collapse: {drift: 0.002 %}\n";
+  const std::string cmd = "sweep " + (dir / "sweep.yaml").string() + " -o " + (dir / "out").string() + " --jobs 2";
+  const auto r = run_cli(dir, cmd);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto t = mdem::reports::read_sweep_table((dir / "out").string());
+  std::map<std::string, std::vector<std::pair<double, bool>>> by_record;
+  for (const auto& row : t.rows) by_record[row.record].emplace_back(row.level, row.collapse);
+  ASSERT_EQ(by_record.size(), 2u);
+  const mdem::app::SweepSpec::Hunt h{1.0, 2.0, 9.0, 2};
+  for (auto& [record, rows] : by_record) {
+    EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end())) << record;
+    // Replay the rule on this record's outcomes: it must make exactly the levels run.
+    std::vector<std::pair<double, bool>> so_far;
+    std::vector<double> made;
+    while (const auto next = mdem::app::next_hunt_level(h, so_far)) {
+      const auto it = std::find_if(rows.begin(), rows.end(), [&](const auto& p) { return std::abs(p.first - *next) < 1e-9; });
+      ASSERT_NE(it, rows.end()) << record << ": no run at " << *next << " g";
+      so_far.push_back(*it);
+      made.push_back(*next);
+    }
+    EXPECT_EQ(made.size(), rows.size()) << record;
+    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const auto& p) { return p.second; })) << record << " never collapsed";
+  }
+  const auto again = run_cli(dir, cmd);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find(std::to_string(t.rows.size()) + " finished earlier (kept), 0 to run"), std::string::npos) << again.out;
 }
