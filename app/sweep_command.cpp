@@ -218,6 +218,16 @@ class MpiSession {
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
   bool active() const { return active_; }
+  // Rank 0 cannot go on: says why and ends every rank (MPI_Abort); nothing without MPI.
+  void abort_on(const std::exception& e) const {
+#ifdef MDEM_WITH_MPI
+    if (!active_) return;
+    std::cerr << "mdem sweep: " << e.what() << "\nmdem sweep: stopping every rank\n" << std::flush;
+    MPI_Abort(MPI_COMM_WORLD, 1);
+#else
+    (void)e;
+#endif
+  }
   int rank() const { return rank_; }
   int size() const { return size_; }
 
@@ -641,66 +651,72 @@ int sweep_command(const SweepArgs& args) {
   std::vector<std::pair<std::size_t, Child>> local;
   std::map<int, std::size_t> remote;  // rank → its run
   int workers_left = mpi.active() ? mpi.size() - 1 : 0;
-  while (true) {
-    bool busy = false;
-    for (std::size_t k = 0; k < local.size();) {
-      Attempt a;
-      if (local[k].second.poll(&a)) {
-        if (!local[k].second.spawn_error().empty())
-          std::cerr << "mdem sweep: cannot start " << exe << ": " << local[k].second.spawn_error() << "\n";
-        const std::size_t j = local[k].first;
-        local.erase(local.begin() + static_cast<std::ptrdiff_t>(k));
-        sweep->ended(j, a, "");
-        busy = true;
-      } else {
-        ++k;
+  try {
+    while (true) {
+      bool busy = false;
+      for (std::size_t k = 0; k < local.size();) {
+        Attempt a;
+        if (local[k].second.poll(&a)) {
+          if (!local[k].second.spawn_error().empty())
+            std::cerr << "mdem sweep: cannot start " << exe << ": " << local[k].second.spawn_error() << "\n";
+          const std::size_t j = local[k].first;
+          local.erase(local.begin() + static_cast<std::ptrdiff_t>(k));
+          sweep->ended(j, a, "");
+          busy = true;
+        } else {
+          ++k;
+        }
       }
-    }
-    while (static_cast<int>(local.size()) < slots && sweep->has_pending()) {
-      const auto n = sweep->next();
-      local.emplace_back(n.job, Child(exe, sweep->run_dir(n.job), n.resume, spec.checkpoint_every, n.attempt == 1,
-                                      sweep->name(n.job)));
-      busy = true;
-    }
+      while (static_cast<int>(local.size()) < slots && sweep->has_pending()) {
+        const auto n = sweep->next();
+        local.emplace_back(n.job, Child(exe, sweep->run_dir(n.job), n.resume, spec.checkpoint_every, n.attempt == 1,
+                                        sweep->name(n.job)));
+        busy = true;
+      }
 #ifdef MDEM_WITH_MPI
-    if (mpi.active()) {
-      int flag = 0;
-      MPI_Status st;
-      while (MPI_Iprobe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &flag, &st), flag) {
-        double ask[4];
-        MPI_Recv(ask, 4, MPI_DOUBLE, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        const int from = st.MPI_SOURCE;
-        if (ask[0] >= 0.0) {
-          remote.erase(from);
-          Attempt a;
-          a.exit_status = static_cast<int>(ask[1]);
-          a.signal = static_cast<int>(ask[2]);
-          a.wall = ask[3];
-          sweep->ended(static_cast<std::size_t>(ask[0]), a, " (rank " + std::to_string(from) + ")");
+      if (mpi.active()) {
+        int flag = 0;
+        MPI_Status st;
+        while (MPI_Iprobe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &flag, &st), flag) {
+          double ask[4];
+          MPI_Recv(ask, 4, MPI_DOUBLE, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          const int from = st.MPI_SOURCE;
+          if (ask[0] >= 0.0) {
+            remote.erase(from);
+            Attempt a;
+            a.exit_status = static_cast<int>(ask[1]);
+            a.signal = static_cast<int>(ask[2]);
+            a.wall = ask[3];
+            sweep->ended(static_cast<std::size_t>(ask[0]), a, " (rank " + std::to_string(from) + ")");
+          }
+          int job[3] = {kWait, 0, 0};
+          if (sweep->has_pending()) {
+            const auto n = sweep->next();
+            job[0] = static_cast<int>(n.job);
+            job[1] = n.resume ? 1 : 0;
+            job[2] = n.attempt;
+            remote[from] = n.job;
+          } else if (local.empty() && remote.empty()) {
+            job[0] = kStop;
+            --workers_left;
+          }
+          MPI_Send(job, 3, MPI_INT, from, kTagJob, MPI_COMM_WORLD);
+          if (job[0] >= 0) {
+            const std::string& n = sweep->name(static_cast<std::size_t>(job[0]));
+            if (n.size() >= static_cast<std::size_t>(kMaxName)) throw std::runtime_error("run name too long: " + n);
+            MPI_Send(n.c_str(), static_cast<int>(n.size()) + 1, MPI_CHAR, from, kTagName, MPI_COMM_WORLD);
+          }
+          busy = true;
         }
-        int job[3] = {kWait, 0, 0};
-        if (sweep->has_pending()) {
-          const auto n = sweep->next();
-          job[0] = static_cast<int>(n.job);
-          job[1] = n.resume ? 1 : 0;
-          job[2] = n.attempt;
-          remote[from] = n.job;
-        } else if (local.empty() && remote.empty()) {
-          job[0] = kStop;
-          --workers_left;
-        }
-        MPI_Send(job, 3, MPI_INT, from, kTagJob, MPI_COMM_WORLD);
-        if (job[0] >= 0) {
-          const std::string& n = sweep->name(static_cast<std::size_t>(job[0]));
-          if (n.size() >= static_cast<std::size_t>(kMaxName)) throw std::runtime_error("run name too long: " + n);
-          MPI_Send(n.c_str(), static_cast<int>(n.size()) + 1, MPI_CHAR, from, kTagName, MPI_COMM_WORLD);
-        }
-        busy = true;
       }
-    }
 #endif
-    if (!sweep->has_pending() && local.empty() && remote.empty() && workers_left == 0) break;
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!sweep->has_pending() && local.empty() && remote.empty() && workers_left == 0) break;
+      if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (const std::exception& e) {
+    // The other ranks wait for rank 0's answers: without MPI_Abort they would wait for ever.
+    mpi.abort_on(e);
+    throw;
   }
   std::cout << "mdem sweep: " << sweep->totals() << "\n  wrote " << (dir / "sweep.h5").string() << ", "
             << (dir / "sweep.csv").string() << "\n";
