@@ -23,7 +23,7 @@ TEST(Cli, AnUnknownCommandIsNamed) {
   test::ScratchDir dir;
   const Ran r = mdem_cli(dir, "foo");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "mdem: unknown command \"foo\"; the commands are run, calibrate, report, demo (mdem help COMMAND)\n");
+  EXPECT_EQ(r.err, "mdem: unknown command \"foo\"; the commands are run, calibrate, report, demo, sweep (mdem help COMMAND)\n");
 }
 
 TEST(Cli, HelpAndVersionAreCommandsToo) {
