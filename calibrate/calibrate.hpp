@@ -33,8 +33,9 @@ struct Mix {
   double compressive_strength = 0.0;  // f'c [Pa]; 0: tension only (steel: f_t is the yield strength)
   double tensile_strength = 0.0;      // f_t [Pa]
   bool tensile_from_eurocode = false; // f_t was defaulted to f_ctm = 0.30·(f'c − 8 MPa)^(2/3)
-  // ε_c1 [-], fitted with the pore-springs' compressive curve (docs/calibration.md, "Strain at
-  // peak"); 0: not fitted (linear in compression). mix.yaml defaults it to EC2's 0.7·f_cm^0.31 ‰.
+  // ε_c1 [-]: reported against, and fitted with the pore-springs' compressive curve when
+  // CalibrationOptions::fit_strain_at_peak (docs/calibration.md, "Strain at peak"); 0: none.
+  // mix.yaml defaults it to EC2's 0.7·f_cm^0.31 ‰.
   double strain_at_peak = 0.0;
   bool strain_at_peak_from_eurocode = false;
   // G_f [J/m²] of the softening pore-springs (0: the paper's one-step break); fitted to the
@@ -86,10 +87,12 @@ struct CalibrationOptions {
   // this tolerance (up to 3 rounds of tail tests); off: u_f from G_f with factor 1, not measured.
   bool fit_fracture_energy = true;
   double fracture_energy_tolerance = 0.10;
-  // Fit the compressive curve of the pore-springs (ε_p, Material::compression_peak_strain) and κ
-  // so that the compression test peaks at the mix's strain_at_peak within this tolerance, with
-  // f'c, f_t and E kept within theirs (stage 6); off: linear in compression, ε_c1 reported only.
-  bool fit_strain_at_peak = true;
+  // Fit the compressive curve of the pore-springs (Material::compression_peak_strain, _shape) and
+  // κ so that the compression test peaks at the mix's strain_at_peak within this tolerance, with
+  // f'c, f_t and E kept within theirs (stage 6). Off by default: it does not converge yet on the
+  // bundled mixes (docs/calibration.md, "Strain at peak"); off: linear in compression, ε_c1
+  // reported only.
+  bool fit_strain_at_peak = false;
   double strain_at_peak_tolerance = 0.10;
   int strain_at_peak_evaluations = 10;  // budget of stage 6
   double start_cohesion_ratio = 0.0; // NLopt's start for κ; 0: interpolated between the probes

@@ -10,7 +10,7 @@ poisson_ratio: 0.15
 density: 1800 kg/m3
 compressive_strength: 8 MPa
 tensile_strength: 0.5 MPa
-strain_at_peak: none        # EC2's ε_c1 is concrete's: masonry keeps linear springs in compression
+strain_at_peak: none        # no ε_c1 target: EC2's is concrete's
 gravel: {packing: triangular, diameter: 60 mm}
 specimen: {width: 780 mm, height: 1560 mm, thickness: 100 mm}
 seeds: [1]

@@ -7,7 +7,7 @@ poisson_ratio: 0.15
 density: 1800 kg/m3
 compressive_strength: 8 MPa
 tensile_strength: 0.5 MPa
-strain_at_peak: none        # EC2's ε_c1 is concrete's: masonry keeps linear springs in compression
+strain_at_peak: none        # no ε_c1 target: EC2's is concrete's
 gravel: {min_diameter: 5 mm, max_diameter: 10 mm}
 specimen: {width: 100 mm, height: 200 mm, thickness: 100 mm}
 seeds: [1, 2, 3]

@@ -43,8 +43,7 @@ const std::string kTinyMix =
     "tensile_strength: 3 MPa\n"
     "gravel: {packing: triangular, diameter: 10 mm}\n"
     "specimen: {width: 50 mm, height: 80 mm, thickness: 100 mm}\n"
-    "seeds: [1]\n"
-    "strain_at_peak: none\n";  // the cache's mechanics, not stage 6 of the fit (CalibrateCommand runs it)
+    "seeds: [1]\n";
 
 // A lattice block of 10 mm discs between platens made of the mix.
 const std::string kScenario =
