@@ -28,9 +28,9 @@
 // initial tangent k_n,p (the elastic stiffness is unchanged), tangent 0 at the peak force
 // k_n,p·L·ε_p/k, then a plateau. It is non-linear elastic (it unloads along the same curve, so it
 // dissipates nothing; pore_spring_stored_energy integrates it): what it adds is the micro-cracking
-// that bends concrete's curve before the peak, so that the strain at peak, ε_c1, becomes a fitted
-// target (calibrate: docs/calibration.md, "Strain at peak"). It acts on intact springs and across
-// closed cracks alike.
+// that bends concrete's curve before the peak, so that the strain at peak, ε_c1, can be fitted
+// (calibrate stage 6, opt-in and experimental: docs/calibration.md, "Strain at peak"). It acts on
+// intact springs and across closed cracks alike.
 //
 // pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
 // friction bound: the force the integrator applies. pore_spring_fracture_work() is what a spring
@@ -79,8 +79,10 @@ inline double pore_spring_compression_energy(const PairParams& p, double stretch
   const double k = p.compression_shape, a = k - 2.0;
   const double eta = -stretch / (rest * ep), x = std::min(eta, 1.0);
   double integral;  // ∫₀ˣ sargin(k, η) dη
-  if (std::abs(a) < 1e-6) integral = x * x - x * x * x / 3.0;  // k = 2: the parabola 2η − η²
-  else {
+  if (std::abs(a) < 1e-3) {  // near k = 2 the closed form cancels: its series in a, to O(a³) ≈ 1e-9
+    const double x2 = x * x, x3 = x2 * x, x4 = x3 * x;
+    integral = x2 - x3 / 3.0 + a * (0.5 * x2 - 2.0 * x3 / 3.0 + 0.25 * x4) + a * a * (-x3 / 3.0 + 0.5 * x4 - 0.2 * x4 * x);
+  } else {
     const double A = -1.0 / a, B = (k * a + 1.0) / (a * a);
     integral = 0.5 * A * x * x + B * x - B / a * std::log1p(a * x);
   }

@@ -122,7 +122,8 @@ TEST(CompressionCurve, StoredEnergyIsTheIntegralOfTheForce) {
   p.kn_pore = 1e7;
   p.compression_peak_strain = 2e-3;
   const double L = 0.01;
-  for (const double k : {1.2, 2.0, 2.0 + 1e-7, 2.6, 5.0}) {
+  // k − 2 small: the series of the closed form (|k − 2| < 1e-3) and the closed form just past it.
+  for (const double k : {1.2, 1.9995, 2.0, 2.0 + 1e-7, 2.0005, 2.0011, 2.6, 5.0}) {
     p.compression_shape = k;
     for (const double eta : {0.1, 0.7, 1.0, 1.8}) {
       const double s = eta * L * p.compression_peak_strain;
