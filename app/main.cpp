@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string run_threads, cal_threads, demo_threads;
   run_cmd->add_option("--threads", run_threads,
-                      "auto (default: the usable cores, fewer while fewer run faster) or N; results are identical "
-                      "for any count");
+                      "auto (default: the usable cores) or N (at most N); fewer while fewer run faster; results are "
+                      "identical for any count");
+  run_cmd->add_flag("--fixed-threads", run.fixed_threads,
+                    "keep the thread count throughout (no stepping down when a core is taken)");
   run_cmd->add_option("--duration", run.duration, "simulated time (seconds, or with a unit: 10 ms, 8 s, 1 min), instead of the scenario's")
       ->transform(kDuration);
   run_cmd->add_flag("--force", run.force, "replace an existing run at OUTPUT (never a file of another kind)");

@@ -227,8 +227,11 @@ int run_command_logged(const RunArgs& args, RunLog& log) {
   opt.facts = sc.facts;
   opt.division_materials = sc.material_names;
   opt.division_properties = sc.material_properties;
-  if (auto_threads && cores.count > 1) {
-    opt.adapt_threads = cores.count;
+  // Any count above 1 is the most the run uses: with a core taken by another process, fewer
+  // threads can step many times faster (docs/performance.md, "Threads"), and the count changes
+  // no result. --fixed-threads keeps it.
+  if (!args.fixed_threads && m.settings.threads > 1) {
+    opt.adapt_threads = m.settings.threads;
     opt.thread_change = [](const std::string& line) { std::cerr << "mdem run: " << line << "\n"; };
   }
   for (const auto& w : solver::check_output(sim, opt)) std::cerr << "warning: " << w << "\n";
@@ -253,7 +256,9 @@ int run_command_logged(const RunArgs& args, RunLog& log) {
             << "  dt = " << sim.dt() << " s (" << sim.time_step().criterion << "), "
             << static_cast<long long>(std::ceil(m.settings.duration / sim.dt() - 1e-9)) << " steps to "
             << m.settings.duration << " s on " << m.settings.threads << " thread(s)"
-            << (auto_threads ? " (auto: " + cores.basis + (cores.count > 1 ? "; adapted while running)" : ")") : std::string())
+            << (auto_threads ? " (auto: " + cores.basis + (opt.adapt_threads > 1 ? "; adapted while running)" : ")")
+                : opt.adapt_threads > 1 ? " (at most " + std::to_string(opt.adapt_threads) + "; adapted while running)"
+                                        : std::string())
             << "\n"
             << std::flush;
 

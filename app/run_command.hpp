@@ -12,8 +12,10 @@ struct RunArgs {
   std::string resume;                      // run.h5 to continue (then scenario and output are its own)
   std::string checkpoint_every = "10min";  // steps ("20000") or wall time ("30s", "10min", "1h"), or "off"
   // -1 (--threads auto): the usable cores (solver::usable_cores), adapted while running;
-  // 0 (not given): as the scenario's `threads:` key says, else auto; N: N threads throughout.
+  // 0 (not given): as the scenario's `threads:` key says, else auto; N: at most N, adapted while
+  // running (the governor steps down while fewer threads step faster), unless fixed_threads.
   int threads = 0;
+  bool fixed_threads = false;  // --fixed-threads: the count throughout, never adapted
   double duration = 0.0;    // 0: as in the scenario; > 0 shortens (or lengthens) it
   bool quiet = false;
   std::string progress_every = "30s";  // a progress line this often when stderr is not a terminal, and in NAME.log

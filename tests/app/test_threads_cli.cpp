@@ -49,6 +49,28 @@ TEST(ThreadsCli, AGivenCountIsKeptWhateverOmpNumThreadsSays) {
   EXPECT_NE(r.out.find("on 1 thread(s)\n"), std::string::npos) << r.out;
 }
 
+// A given count above 1 is the most the run uses: the governor may step down while fewer
+// threads step faster (a core taken by another process), as under auto.
+TEST(ThreadsCli, AGivenCountIsTheMostTheRunUsesAndAdapts) {
+  test::ScratchDir dir;
+  const Ran r = run(dir, "OMP_NUM_THREADS=1", "--threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("on 2 thread(s) (at most 2; adapted while running)\n"), std::string::npos) << r.out;
+  h5::File f((dir / "run.h5").string(), h5::File::Mode::read);
+  EXPECT_EQ(f.attr_int("/meta", "threads").value_or(0), 2);
+  const std::string history = f.attr_string("/meta", "thread_history").value_or("");
+  EXPECT_EQ(history.rfind("2 threads from step 0", 0), 0u) << history;
+}
+
+TEST(ThreadsCli, FixedThreadsKeepsTheCountThroughout) {
+  test::ScratchDir dir;
+  const Ran r = run(dir, "OMP_NUM_THREADS=1", "--threads 2 --fixed-threads");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("on 2 thread(s)\n"), std::string::npos) << r.out;
+  h5::File f((dir / "run.h5").string(), h5::File::Mode::read);
+  EXPECT_EQ(f.attr_string("/meta", "thread_history").value_or(""), "2 threads throughout");
+}
+
 TEST(ThreadsCli, ABadCountIsOneLineAndStatus2) {
   test::ScratchDir dir;
   for (const char* bad : {"0", "two", "2x", "1025"}) {
