@@ -22,6 +22,7 @@
 #endif
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -71,6 +72,18 @@ Outcome classify(const Attempt& a) {
   if (a.exit_status == 4) return Outcome::unstable;
   if (a.exit_status == 3) return Outcome::died;  // stopped by SIGTERM/SIGINT with a checkpoint: resumable
   return Outcome::failed;
+}
+
+// SIGTERM or SIGINT to the sweep (a `kill`, a batch scheduler's cancel, Ctrl-C): the sweep
+// passes SIGTERM on to its running children (each writes a resumable checkpoint and exits 3),
+// waits for them, keeps the table of the runs that finished and exits 3. A rerun of the same
+// command resumes the interrupted runs from their checkpoints.
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop_signal(int s) { g_stop_signal = s; }
+
+void catch_stop_signals() {
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
 }
 
 std::string self_exe() {
@@ -175,6 +188,13 @@ class Child {
   }
   pid_t pid() const { return pid_; }
   const std::string& spawn_error() const { return spawn_error_; }
+  // Asks the child to stop (SIGTERM: it checkpoints and exits 3) and waits for it.
+  Attempt stop() {
+    Attempt a;
+    if (pid_ > 0) ::kill(pid_, SIGTERM);
+    while (!poll(&a)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return a;
+  }
 
  private:
   pid_t pid_ = -1;
@@ -183,10 +203,17 @@ class Child {
   bool test_kill_ = false, kill_sent_ = false;
 };
 
-// Waits for a child, polling (the test hook needs polls while it runs).
-Attempt wait_for(Child& c) {
+// Waits for a child, polling (the test hook needs polls while it runs); on a stop signal the
+// child is stopped (Child::stop) and `stopped` is set.
+Attempt wait_for(Child& c, bool* stopped = nullptr) {
   Attempt a;
-  while (!c.poll(&a)) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (!c.poll(&a)) {
+    if (stopped != nullptr && g_stop_signal != 0) {
+      *stopped = true;
+      return c.stop();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   return a;
 }
 
@@ -565,7 +592,8 @@ void worker_loop(const std::string& exe, const fs::path& dir, const std::string&
     MPI_Recv(name, kMaxName, MPI_CHAR, 0, kTagName, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     const std::string run(name, strnlen(name, kMaxName));
     Child c(exe, dir / "runs" / run, job[1] == 1, checkpoint_every, job[2] == 1, run);
-    const Attempt a = wait_for(c);
+    bool stopped = false;
+    const Attempt a = wait_for(c, &stopped);
     ask[0] = static_cast<double>(job[0]);
     ask[1] = a.exit_status;
     ask[2] = a.signal;
@@ -651,9 +679,22 @@ int sweep_command(const SweepArgs& args) {
   std::vector<std::pair<std::size_t, Child>> local;
   std::map<int, std::size_t> remote;  // rank → its run
   int workers_left = mpi.active() ? mpi.size() - 1 : 0;
+  bool stopping = false;
+  int interrupted = 0;
+  catch_stop_signals();
   try {
     while (true) {
       bool busy = false;
+      if (g_stop_signal != 0 && !stopping) {
+        stopping = true;
+        std::cerr << "mdem sweep: " << ::strsignal(g_stop_signal) << ": stopping the runs under way (SIGTERM: each keeps a checkpoint)"
+                  << std::endl;
+        for (auto& [job, child] : local) {
+          child.stop();
+          ++interrupted;
+        }
+        local.clear();
+      }
       for (std::size_t k = 0; k < local.size();) {
         Attempt a;
         if (local[k].second.poll(&a)) {
@@ -667,7 +708,7 @@ int sweep_command(const SweepArgs& args) {
           ++k;
         }
       }
-      while (static_cast<int>(local.size()) < slots && sweep->has_pending()) {
+      while (!stopping && static_cast<int>(local.size()) < slots && sweep->has_pending()) {
         const auto n = sweep->next();
         local.emplace_back(n.job, Child(exe, sweep->run_dir(n.job), n.resume, spec.checkpoint_every, n.attempt == 1,
                                         sweep->name(n.job)));
@@ -687,10 +728,16 @@ int sweep_command(const SweepArgs& args) {
             a.exit_status = static_cast<int>(ask[1]);
             a.signal = static_cast<int>(ask[2]);
             a.wall = ask[3];
-            sweep->ended(static_cast<std::size_t>(ask[0]), a, " (rank " + std::to_string(from) + ")");
+            if (stopping && classify(a) == Outcome::died)
+              ++interrupted;  // stopped with the sweep: resumed by a rerun, not retried now
+            else
+              sweep->ended(static_cast<std::size_t>(ask[0]), a, " (rank " + std::to_string(from) + ")");
           }
           int job[3] = {kWait, 0, 0};
-          if (sweep->has_pending()) {
+          if (stopping) {
+            job[0] = kStop;
+            --workers_left;
+          } else if (sweep->has_pending()) {
             const auto n = sweep->next();
             job[0] = static_cast<int>(n.job);
             job[1] = n.resume ? 1 : 0;
@@ -710,13 +757,23 @@ int sweep_command(const SweepArgs& args) {
         }
       }
 #endif
-      if (!sweep->has_pending() && local.empty() && remote.empty() && workers_left == 0) break;
+      if ((stopping || !sweep->has_pending()) && local.empty() && (stopping || remote.empty()) && workers_left == 0) break;
       if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   } catch (const std::exception& e) {
     // The other ranks wait for rank 0's answers: without MPI_Abort they would wait for ever.
     mpi.abort_on(e);
     throw;
+  }
+  if (stopping) {
+    sweep->write_table();
+    const std::string line = fmt::format(
+        "mdem sweep: stopped ({}); {} run(s) interrupted, their checkpoints kept: run the same command again to resume "
+        "them; {}",
+        ::strsignal(g_stop_signal), interrupted, sweep->totals());
+    std::cerr << line << "\n";
+    if (log) log->line(line);
+    return 3;
   }
   std::cout << "mdem sweep: " << sweep->totals() << "\n  wrote " << (dir / "sweep.h5").string() << ", "
             << (dir / "sweep.csv").string() << "\n";

@@ -194,6 +194,58 @@ TEST(Sweep, KilledChildIsRetriedFromItsCheckpoint) {
   EXPECT_NE(console.find("finished after 12715 steps"), std::string::npos) << console;
 }
 
+// SIGTERM to the sweep (a `kill`, a scheduler's cancel): it passes SIGTERM on to its running
+// children, which keep a checkpoint and exit 3, and it exits 3 itself with no child left
+// behind; the same command again resumes the interrupted runs and completes the sweep.
+TEST(Sweep, SigtermStopsTheRunsUnderWayAndARerunResumesThem) {
+  const ScratchDir dir;
+  write_block(dir);
+  std::ofstream(dir / "sweep.yaml") << "scenario: block.yaml\n"
+                                       "records:\n"
+                                       "  - " + kData + "ElCentro1940_IELC180.AT2\n"
+                                       "  - " + kData + "LOMAP-A02043.at2\n"
+                                       "  - {file: " + kData + "Northridge.dat, unit: g}\n"
+                                       "intensity: {measure: PGA, levels: [0.3 g]}\n"
+                                       "duration: 2 s\n"
+                                       "checkpoint_every: 1000\n";
+  const fs::path out = dir / "out";
+  const std::string cmd = std::string(MDEM_BINARY) + " sweep " + (dir / "sweep.yaml").string() + " -o " + out.string() + " --jobs 2";
+  // The sweep in the background; its pid and, once it ends, its exit status in files.
+  const std::string bg = "sh -c '" + cmd + " >" + (dir / "o.txt").string() + " 2>" + (dir / "e.txt").string() +
+                         " & echo $! >" + (dir / "pid").string() + "; wait $!; echo $? >" + (dir / "status").string() + "' &";
+  ASSERT_EQ(std::system(bg.c_str()), 0);
+  // Signal it once a run has written its first checkpoint (the runs are then under way).
+  auto has_checkpoint = [&] {
+    std::error_code ec;
+    if (!fs::exists(out / "runs", ec)) return false;
+    for (const auto& e : fs::directory_iterator(out / "runs", ec))
+      if (fs::exists(e.path() / "run.h5.checkpoint", ec)) return true;
+    return false;
+  };
+  for (int k = 0; k < 600 && !has_checkpoint(); ++k) ::usleep(50000);
+  ASSERT_TRUE(has_checkpoint()) << read_text(dir / "e.txt");
+  const std::string pid = lines_of(read_text(dir / "pid")).at(0);
+  ASSERT_EQ(std::system(("kill -TERM " + pid).c_str()), 0);
+  for (int k = 0; k < 600 && !fs::exists(dir / "status"); ++k) ::usleep(50000);
+  ASSERT_TRUE(fs::exists(dir / "status"));
+  EXPECT_EQ(lines_of(read_text(dir / "status")).at(0), "3") << read_text(dir / "e.txt");
+  const std::string err = read_text(dir / "e.txt");
+  EXPECT_NE(err.find("run(s) interrupted, their checkpoints kept"), std::string::npos) << err;
+  // No child outlived the sweep (the pattern's [ ] keeps pgrep from matching its own shell).
+  EXPECT_NE(std::system(("pgrep -f '[ ]" + (out / "runs").string() + "' >/dev/null").c_str()), 0);
+  // The same command completes the sweep, resuming at least one interrupted run.
+  const auto again = run_cli(dir, "sweep " + (dir / "sweep.yaml").string() + " -o " + out.string() + " --jobs 2");
+  ASSERT_EQ(again.status, 0) << again.out << again.err;
+  const auto t = mdem::reports::read_sweep_table(out.string());
+  ASSERT_EQ(t.rows.size(), 3u);
+  int resumed = 0;
+  for (const auto& row : t.rows) {
+    EXPECT_EQ(row.status, "finished") << row.record;
+    resumed += read_text((out / row.run).parent_path() / "console.txt").find("resuming from") != std::string::npos;
+  }
+  EXPECT_GE(resumed, 1);
+}
+
 // Run again, the same command skips the finished runs (their run.h5 is untouched) and keeps
 // their rows; a run whose folder was removed is run again.
 TEST(Sweep, RerunSkipsFinishedRuns) {
