@@ -28,14 +28,18 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-// First SIGINT/SIGTERM: finish the step, write a checkpoint, close the file. A second one gets
-// the default action (the last periodic checkpoint still resumes). Only async-signal-safe calls.
+// First SIGINT/SIGTERM: finish the step, write a checkpoint, close the file. A second SIGINT
+// (Ctrl-C twice) gets the default action (the last periodic checkpoint still resumes). SIGTERM
+// stays handled: it may come twice within milliseconds (a batch scheduler signals every process
+// of a job, and `mdem sweep` passes its own on to its runs), and the second must not cost the
+// checkpoint. Only async-signal-safe calls.
 extern "C" void on_signal(int sig) {
-  g_stop.store(true);
-  static const char msg[] = "\nmdem: stopping: writing a checkpoint and closing the output (again to quit at once)\n";
+  const bool again = g_stop.exchange(true);
+  if (sig == SIGINT) std::signal(SIGINT, SIG_DFL);
+  if (again) return;
+  static const char msg[] = "\nmdem: stopping: writing a checkpoint and closing the output (Ctrl-C again to quit at once)\n";
   const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
   (void)ignored;
-  std::signal(sig, SIG_DFL);
 }
 
 }  // namespace

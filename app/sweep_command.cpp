@@ -276,7 +276,8 @@ class MpiSession {
 };
 
 #ifdef MDEM_WITH_MPI
-constexpr int kTagAsk = 1;  // worker → rank 0: {job done or -1, exit status, signal, wall s}
+constexpr int kTagAsk = 1;  // worker → rank 0: {job done or -1, exit status, signal, wall s, stop signal}
+constexpr int kAskSize = 5;
 constexpr int kTagJob = 2;  // rank 0 → worker: {job or kStop / kWait, resume 0/1, attempt}
 constexpr int kTagName = 3;  // rank 0 → worker, after a job: its folder name under DIR/runs/
 constexpr int kMaxName = 1024;
@@ -577,9 +578,10 @@ double measure_period(const SweepSpec& spec, const fs::path& dir, const std::str
 
 #ifdef MDEM_WITH_MPI
 void worker_loop(const std::string& exe, const fs::path& dir, const std::string& checkpoint_every) {
-  double ask[4] = {-1.0, 0.0, 0.0, 0.0};
+  double ask[kAskSize] = {-1.0, 0.0, 0.0, 0.0, 0.0};
   while (true) {
-    MPI_Send(ask, 4, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
+    ask[4] = g_stop_signal;  // a signalled rank stops the sweep: rank 0 then hands out no more
+    MPI_Send(ask, kAskSize, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
     int job[3] = {kStop, 0, 0};
     MPI_Recv(job, 3, MPI_INT, 0, kTagJob, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (job[0] == kStop) return;
@@ -719,8 +721,9 @@ int sweep_command(const SweepArgs& args) {
         int flag = 0;
         MPI_Status st;
         while (MPI_Iprobe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &flag, &st), flag) {
-          double ask[4];
-          MPI_Recv(ask, 4, MPI_DOUBLE, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          double ask[kAskSize];
+          MPI_Recv(ask, kAskSize, MPI_DOUBLE, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          if (ask[4] != 0.0 && g_stop_signal == 0) g_stop_signal = static_cast<int>(ask[4]);
           const int from = st.MPI_SOURCE;
           if (ask[0] >= 0.0) {
             remote.erase(from);
@@ -728,13 +731,13 @@ int sweep_command(const SweepArgs& args) {
             a.exit_status = static_cast<int>(ask[1]);
             a.signal = static_cast<int>(ask[2]);
             a.wall = ask[3];
-            if (stopping && classify(a) == Outcome::died)
+            if (g_stop_signal != 0 && classify(a) == Outcome::died)
               ++interrupted;  // stopped with the sweep: resumed by a rerun, not retried now
             else
               sweep->ended(static_cast<std::size_t>(ask[0]), a, " (rank " + std::to_string(from) + ")");
           }
           int job[3] = {kWait, 0, 0};
-          if (stopping) {
+          if (g_stop_signal != 0) {  // this rank or another was signalled
             job[0] = kStop;
             --workers_left;
           } else if (sweep->has_pending()) {

@@ -179,6 +179,11 @@ TEST(Resume, SigtermMidRunLeavesAResumableFile) {
   const std::string log = (work_dir() / "sigterm.log").string();
   const pid_t pid = spawn({"run", scenario, "-o", out, "-q", "--checkpoint-every", "2000"}, log);
   ASSERT_TRUE(wait_for_file(out + ".checkpoint", 30.0)) << read_text(log);
+  // Twice, as a batch scheduler (every process of the job) and `mdem sweep` (its runs) both
+  // send it: the second, once the first is being handled, must not cost the checkpoint.
+  ::kill(pid, SIGTERM);
+  for (int k = 0; k < 200 && read_text(log).find("mdem: stopping") == std::string::npos; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ::kill(pid, SIGTERM);
   const Exit e = wait_for(pid);
   const std::string said = read_text(log);
