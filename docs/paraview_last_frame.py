@@ -1,9 +1,13 @@
 """Renders the last frame of a run to a PNG with ParaView, without a window:
 
-    pvbatch docs/paraview_last_frame.py run.xdmf last-frame.png [width height]
+    pvbatch docs/paraview_last_frame.py run.xdmf last-frame.png [width height] [time]
+
+time: the frame at or just before that time (s) instead of the last one.
 
 The discs as circles of their radius coloured by speed |v|, the pore-springs as lines: intact
-ones light grey, cracked by tension red, by shear blue. Reads run.xdmf with Xdmf3ReaderT, which
+ones light grey, cracked by tension red, by shear blue. A pore-spring longer than four of the
+largest disc diameters is left out: once a crack has opened that far, its discs have parted and
+a line between them would cross the picture (a collapsed structure, or a disc thrown out). Reads run.xdmf with Xdmf3ReaderT, which
 keeps the two grids as two blocks (Xdmf3ReaderS makes them two pieces of one dataset;
 docs/output.md, "run.xdmf in ParaView"). Checked with ParaView 5.11 (Debian 12: apt-get install
 paraview xvfb; on a machine without a display: xvfb-run -a pvbatch ...).
@@ -11,8 +15,8 @@ paraview xvfb; on a machine without a display: xvfb-run -a pvbatch ...).
 import os
 import sys
 
-from paraview.simple import (ColorBy, CreateView, ExtractBlock, GetColorTransferFunction,
-                             GetScalarBar, Render, SaveScreenshot, Show, Xdmf3ReaderT)
+from paraview.simple import (CellSize, ColorBy, CreateView, ExtractBlock, GetColorTransferFunction,
+                             GetScalarBar, Render, SaveScreenshot, Show, Threshold, Xdmf3ReaderT)
 
 if len(sys.argv) < 3:
     sys.exit(__doc__)
@@ -21,6 +25,9 @@ size = [int(sys.argv[3]), int(sys.argv[4])] if len(sys.argv) > 4 else [1600, 100
 
 reader = Xdmf3ReaderT(FileName=xdmf)
 times = list(reader.TimestepValues) if reader.TimestepValues else [0.0]
+if len(sys.argv) > 5:
+    wanted = float(sys.argv[5])
+    times = [t for t in times if t <= wanted] or times[:1]
 last = times[-1]
 
 view = CreateView("RenderView")
@@ -34,7 +41,18 @@ except AttributeError:
     pass
 
 # Block0 is the discs' grid, Block1 the pore-springs' (the order of run.xdmf).
-springs = ExtractBlock(Input=reader, Selectors=["/Root/Block1"])
+discs = ExtractBlock(Input=reader, Selectors=["/Root/Block0"])
+discs.UpdatePipeline(last)
+largest = 2.0 * discs.PointData["radius"].GetRange()[1]
+all_springs = ExtractBlock(Input=reader, Selectors=["/Root/Block1"])
+sized = CellSize(Input=all_springs)
+sized.ComputeLength = 1
+sized.ComputeArea = 0
+sized.ComputeVolume = 0
+sized.ComputeVertexCount = 0
+springs = Threshold(Input=sized, Scalars=["CELLS", "Length"])
+springs.LowerThreshold = 0.0
+springs.UpperThreshold = 4.0 * largest
 springs.UpdatePipeline(last)
 s = Show(springs, view)
 ColorBy(s, ("CELLS", "state"))
@@ -46,8 +64,6 @@ state_lut.IndexedColors = [0.85, 0.85, 0.85, 0.85, 0.1, 0.1, 0.1, 0.3, 0.9]
 s.LineWidth = 2.0
 s.SetScalarBarVisibility(view, True)
 
-discs = ExtractBlock(Input=reader, Selectors=["/Root/Block0"])
-discs.UpdatePipeline(last)
 d = Show(discs, view)
 d.SetRepresentationType("Point Gaussian")
 d.ScaleByArray = 1
@@ -69,4 +85,4 @@ view.InteractionMode = "2D"
 view.ResetCamera()
 Render(view)
 SaveScreenshot(png, view, ImageResolution=size)
-print("%s: frame %d of %d, t = %.17g s" % (png, len(times), len(times), last))
+print("%s: frame %d of %d, t = %.17g s" % (png, len(times), len(reader.TimestepValues or [0.0]), last))
