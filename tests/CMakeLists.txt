@@ -76,6 +76,9 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   # (a killed child, a rerun, Sa levels, bad files) stay in.
   Sweep.SerialSweepOfThreeRecordsAtThreeLevels
   Sweep.MpiRunFilesAreByteIdenticalToTheSerialSweep
+  # A sweep signalled mid-run and run again: 3 child runs of 2 s of a 75-disc block (100 000
+  # steps each; 20 s in Release on a busy machine).
+  Sweep.SigtermStopsTheRunsUnderWayAndARerunResumesThem
 )
 # The tests only exist once gtest_discover_tests has listed them, at ctest time, so the label
 # is set by a file ctest includes after the discovered tests. A name that matches no test is
