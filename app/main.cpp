@@ -218,6 +218,8 @@ int main(int argc, char** argv) {
       // A folder: a sweep's (sweep.h5), else a run's (run.h5). A sweep's report goes into its own
       // folder unless -o says otherwise, replacing the earlier one: it is derived from sweep.h5,
       // which the sweep rewrites after every run.
+      // A device or FIFO among the inputs would block HDF5's read, or never end.
+      for (const std::string& in : report_inputs) mdem::app::check_input(in, report_inputs.size() == 1);
       if (report_inputs.size() == 1 && std::filesystem::is_directory(report_inputs[0]) &&
           !mdem::reports::is_sweep_input(report_inputs[0])) {
         const std::filesystem::path run_h5 = std::filesystem::path(report_inputs[0]) / "run.h5";

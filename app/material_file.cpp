@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/input_ranges.hpp"
 #include "app/yaml_reader.hpp"
 #include "calibrate/elastic.hpp"
 
@@ -45,22 +46,22 @@ MaterialProperties read_properties(const Node& n, bool measured) {
     n.allow_only({"youngs_modulus", "poisson_ratio", "compressive_strength", "tensile_strength", "strain_at_peak",
                   "fracture_energy"});
   MaterialProperties p;
-  p.youngs_modulus = n["youngs_modulus"].quantity_positive(D::pressure);
+  p.youngs_modulus = n["youngs_modulus"].quantity(D::pressure, ranges::youngs_modulus);
   // A target is a continuum's ν; a measured value is what the virtual gauge saw and is kept as
   // it was written (a lattice's lateral strain after cracking can give more than 0.5).
-  p.poisson_ratio = measured ? n["poisson_ratio"].number() : n["poisson_ratio"].range(-1.0, 0.5, true, true);
-  p.compressive_strength = n["compressive_strength"].quantity_non_negative(D::pressure);
-  p.tensile_strength = n["tensile_strength"].quantity_non_negative(D::pressure);
-  if (auto v = n.optional("strain_at_peak")) p.strain_at_peak = v->quantity_non_negative(D::dimensionless);
-  if (auto v = n.optional("fracture_energy")) p.fracture_energy = v->quantity_non_negative(D::energy_per_area);
+  p.poisson_ratio = measured ? n["poisson_ratio"].number(ranges::measured_poisson) : n["poisson_ratio"].number(ranges::poisson_ratio);
+  p.compressive_strength = n["compressive_strength"].quantity(D::pressure, ranges::measured_strength);
+  p.tensile_strength = n["tensile_strength"].quantity(D::pressure, ranges::measured_strength);
+  if (auto v = n.optional("strain_at_peak")) p.strain_at_peak = v->quantity(D::dimensionless, ranges::strain);
+  if (auto v = n.optional("fracture_energy")) p.fracture_energy = v->quantity(D::energy_per_area, ranges::fracture_energy);
   if (measured) {
-    if (auto v = n.optional("fracture_energy_std")) p.fracture_energy_std = v->quantity_non_negative(D::energy_per_area);
-    if (auto v = n.optional("youngs_modulus_std")) p.youngs_modulus_std = v->quantity_non_negative(D::pressure);
-    if (auto v = n.optional("poisson_ratio_std")) p.poisson_ratio_std = v->non_negative();
-    if (auto v = n.optional("compressive_strength_std")) p.compressive_strength_std = v->quantity_non_negative(D::pressure);
-    if (auto v = n.optional("tensile_strength_std")) p.tensile_strength_std = v->quantity_non_negative(D::pressure);
-    if (auto v = n.optional("strain_at_peak_std")) p.strain_at_peak_std = v->quantity_non_negative(D::dimensionless);
-    if (auto v = n.optional("tensile_modulus")) p.tensile_modulus = v->quantity_non_negative(D::pressure);
+    if (auto v = n.optional("fracture_energy_std")) p.fracture_energy_std = v->quantity(D::energy_per_area, ranges::fracture_energy);
+    if (auto v = n.optional("youngs_modulus_std")) p.youngs_modulus_std = v->quantity(D::pressure, ranges::measured_modulus);
+    if (auto v = n.optional("poisson_ratio_std")) p.poisson_ratio_std = v->number(ranges::measured_poisson_std);
+    if (auto v = n.optional("compressive_strength_std")) p.compressive_strength_std = v->quantity(D::pressure, ranges::measured_strength);
+    if (auto v = n.optional("tensile_strength_std")) p.tensile_strength_std = v->quantity(D::pressure, ranges::measured_strength);
+    if (auto v = n.optional("strain_at_peak_std")) p.strain_at_peak_std = v->quantity(D::dimensionless, ranges::strain);
+    if (auto v = n.optional("tensile_modulus")) p.tensile_modulus = v->quantity(D::pressure, ranges::measured_modulus);
   }
   return p;
 }
@@ -115,21 +116,21 @@ solver::Material read_micro(const Node& micro, bool all_required) {
     return all_required ? std::optional<Node>(micro[key]) : micro.optional(key);
   };
   // The disc density ρ/φ: a little above the material's, within the range of mix.yaml.
-  mat.density = micro["density"].quantity_between(D::density, 100.0, 3e4 / 0.5, "kg/m3", 1.0);
-  if (auto v = micro.optional("packing_fraction")) mat.packing_fraction = v->range(0.0, 1.0, true, false);
-  mat.kn_contact = micro["kn_contact"].quantity_non_negative(D::stiffness);
-  mat.ks_contact = micro["ks_contact"].quantity_non_negative(D::stiffness);
-  mat.kn_pore = micro["kn_pore"].quantity_positive(D::stiffness);
-  mat.ks_pore = micro["ks_pore"].quantity_non_negative(D::stiffness);
-  if (auto v = strength("alpha")) mat.alpha = v->range(1.0, 3.0, false, false);
-  if (auto v = strength("beta")) mat.beta = v->range(1.0, 10.0, true, false);
-  if (auto v = strength("cohesion")) mat.cohesion = v->quantity_non_negative(D::force);
-  if (auto v = micro.optional("softening_opening")) mat.softening_opening = v->quantity_non_negative(D::length);
-  if (auto v = micro.optional("compression_peak_strain")) mat.compression_peak_strain = v->range(0.0, 0.1, false, true);
-  if (auto v = micro.optional("compression_shape")) mat.compression_shape = v->range(1.0, 20.0, true, false);
-  if (auto v = strength("pore_friction")) mat.pore_friction = v->non_negative();
-  if (auto v = strength("contact_friction")) mat.contact_friction = v->non_negative();
-  if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->range(0.0, 1.0, false, false);
+  mat.density = micro["density"].quantity(D::density, ranges::disc_density);
+  if (auto v = micro.optional("packing_fraction")) mat.packing_fraction = v->number(ranges::packing_fraction);
+  mat.kn_contact = micro["kn_contact"].quantity(D::stiffness, ranges::contact_stiffness);
+  mat.ks_contact = micro["ks_contact"].quantity(D::stiffness, ranges::contact_stiffness);
+  mat.kn_pore = micro["kn_pore"].quantity(D::stiffness, ranges::pore_stiffness);
+  mat.ks_pore = micro["ks_pore"].quantity(D::stiffness, ranges::contact_stiffness);
+  if (auto v = strength("alpha")) mat.alpha = v->number(ranges::alpha);
+  if (auto v = strength("beta")) mat.beta = v->number(ranges::beta);
+  if (auto v = strength("cohesion")) mat.cohesion = v->quantity(D::force, ranges::cohesion);
+  if (auto v = micro.optional("softening_opening")) mat.softening_opening = v->quantity(D::length, ranges::opening);
+  if (auto v = micro.optional("compression_peak_strain")) mat.compression_peak_strain = v->number(ranges::compression_peak_strain);
+  if (auto v = micro.optional("compression_shape")) mat.compression_shape = v->number(ranges::compression_shape);
+  if (auto v = strength("pore_friction")) mat.pore_friction = v->number(ranges::friction);
+  if (auto v = strength("contact_friction")) mat.contact_friction = v->number(ranges::friction);
+  if (auto v = micro.optional("dashpot_ratio")) mat.dashpot_ratio = v->number(ranges::damping_ratio);
   return mat;
 }
 
@@ -144,21 +145,20 @@ MaterialFile load_material_file(const std::string& path) {
 
   const Node at = root["calibrated_at"];
   at.allow_only({"thickness", "mean_diameter", "min_diameter", "max_diameter", "packing", "plane", "specimen", "seeds"});
-  m.thickness = at["thickness"].quantity_positive(D::length);
-  if (auto v = at.optional("mean_diameter")) m.mean_diameter = v->quantity_positive(D::length);
-  if (auto v = at.optional("min_diameter")) m.min_diameter = v->quantity_positive(D::length);
-  if (auto v = at.optional("max_diameter")) m.max_diameter = v->quantity_positive(D::length);
+  m.thickness = at["thickness"].quantity(D::length, ranges::member_length);
+  if (auto v = at.optional("mean_diameter")) m.mean_diameter = v->quantity(D::length, ranges::disc_diameter);
+  if (auto v = at.optional("min_diameter")) m.min_diameter = v->quantity(D::length, ranges::disc_diameter);
+  if (auto v = at.optional("max_diameter")) m.max_diameter = v->quantity(D::length, ranges::disc_diameter);
   if (auto v = at.optional("packing")) m.packing = v->choice({"random", "triangular", "any"});
   if (auto v = at.optional("plane")) m.plane = v->choice({"plane_stress", "plane_strain"});
   if (auto s = at.optional("specimen")) {
     s->allow_only({"width", "height"});
-    m.specimen_width = (*s)["width"].quantity_positive(D::length);
-    m.specimen_height = (*s)["height"].quantity_positive(D::length);
+    m.specimen_width = (*s)["width"].quantity(D::length, ranges::member_length);
+    m.specimen_height = (*s)["height"].quantity(D::length, ranges::member_length);
   }
   if (auto s = at.optional("seeds"))
     for (const Node& k : s->items()) {
-      const int64_t v = k.integer();
-      if (v < 0) k.fail("expected a seed ≥ 0, got " + k.text());
+      const int64_t v = k.integer(0, ranges::kMaxSeed);
       m.seeds.push_back(static_cast<uint64_t>(v));
     }
 
@@ -166,15 +166,15 @@ MaterialFile load_material_file(const std::string& path) {
     d->allow_only({"vp", "vs", "bond_density", "pore_share", "shear_ratio", "stiffness_scale", "strain_limit",
                    "cohesion_ratio", "crack_factor"});
     Derivation r;
-    r.vp = (*d)["vp"].quantity_positive(D::velocity);
-    r.vs = (*d)["vs"].quantity_positive(D::velocity);
-    r.bond_density = (*d)["bond_density"].positive();
-    r.pore_share = (*d)["pore_share"].range(0.0, 1.0, true, false);
-    r.shear_ratio = (*d)["shear_ratio"].non_negative();
-    r.stiffness_scale = (*d)["stiffness_scale"].positive();
-    r.strain_limit = (*d)["strain_limit"].positive();
-    r.cohesion_ratio = (*d)["cohesion_ratio"].non_negative();
-    if (auto v = d->optional("crack_factor")) r.crack_factor = v->non_negative();
+    r.vp = (*d)["vp"].quantity(D::velocity, ranges::wave_speed);
+    r.vs = (*d)["vs"].quantity(D::velocity, ranges::wave_speed);
+    r.bond_density = (*d)["bond_density"].number(ranges::bond_density);
+    r.pore_share = (*d)["pore_share"].number(ranges::pore_share);
+    r.shear_ratio = (*d)["shear_ratio"].number(ranges::derived_ratio);
+    r.stiffness_scale = (*d)["stiffness_scale"].number(ranges::stiffness_scale);
+    r.strain_limit = (*d)["strain_limit"].number(ranges::strain_limit);
+    r.cohesion_ratio = (*d)["cohesion_ratio"].number(ranges::derived_ratio);
+    if (auto v = d->optional("crack_factor")) r.crack_factor = v->number(ranges::derived_ratio);
     m.derivation = r;
   }
   if (auto t = root.optional("target")) m.target = read_properties(*t, false);
@@ -185,22 +185,22 @@ MaterialFile load_material_file(const std::string& path) {
                    "rate_change_tension", "note"});
     FitRecord r;
     r.algorithm = (*f)["algorithm"].text();
-    r.evaluations = static_cast<int>((*f)["evaluations"].integer());
-    r.wall_time = (*f)["wall_time"].quantity_non_negative(D::time);
-    r.objective = (*f)["objective"].non_negative();
-    if (auto v = f->optional("fit_evaluations")) r.fit_evaluations = static_cast<int>(v->integer());
-    if (auto v = f->optional("simulations")) r.simulations = static_cast<int>(v->integer());
-    if (auto v = f->optional("threads")) r.threads = static_cast<int>(v->integer());
+    r.evaluations = static_cast<int>((*f)["evaluations"].integer(0, ranges::kMaxCount));
+    r.wall_time = (*f)["wall_time"].quantity(D::time, ranges::wall_time);
+    r.objective = (*f)["objective"].number(ranges::derived_ratio);
+    if (auto v = f->optional("fit_evaluations")) r.fit_evaluations = static_cast<int>(v->integer(0, ranges::kMaxCount));
+    if (auto v = f->optional("simulations")) r.simulations = static_cast<int>(v->integer(0, ranges::kMaxCount));
+    if (auto v = f->optional("threads")) r.threads = static_cast<int>(v->integer(0, 1024));
     if (auto v = f->optional("reached")) r.reached = v->boolean();
-    if (auto v = f->optional("strength_tolerance")) r.strength_tolerance = v->quantity_non_negative(D::dimensionless);
-    if (auto v = f->optional("modulus_tolerance")) r.modulus_tolerance = v->quantity_non_negative(D::dimensionless);
+    if (auto v = f->optional("strength_tolerance")) r.strength_tolerance = v->quantity(D::dimensionless, ranges::derived_ratio);
+    if (auto v = f->optional("modulus_tolerance")) r.modulus_tolerance = v->quantity(D::dimensionless, ranges::derived_ratio);
     if (auto v = f->optional("reachable_ratio")) {
       v->allow_only({"low", "high"});
-      r.reachable_ratio_low = (*v)["low"].non_negative();
-      r.reachable_ratio_high = (*v)["high"].non_negative();
+      r.reachable_ratio_low = (*v)["low"].number(ranges::derived_ratio);
+      r.reachable_ratio_high = (*v)["high"].number(ranges::derived_ratio);
     }
-    if (auto v = f->optional("rate_change_compression")) r.rate_change_compression = v->quantity_non_negative(D::dimensionless);
-    if (auto v = f->optional("rate_change_tension")) r.rate_change_tension = v->quantity_non_negative(D::dimensionless);
+    if (auto v = f->optional("rate_change_compression")) r.rate_change_compression = v->quantity(D::dimensionless, ranges::derived_ratio);
+    if (auto v = f->optional("rate_change_tension")) r.rate_change_tension = v->quantity(D::dimensionless, ranges::derived_ratio);
     if (auto v = f->optional("note")) r.note = v->is_null() ? "" : v->text();
     m.fit = r;
   }

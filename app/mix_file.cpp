@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/input_ranges.hpp"
 #include "app/yaml_reader.hpp"
 
 namespace mdem::app {
@@ -25,12 +26,12 @@ void read_gravel(const Node& g, calibrate::SpecimenGeometry& s) {
     if (g.has("min_diameter") || g.has("max_diameter") || g.has("grading"))
       g.fail("a triangular packing has one `diameter`, not sizes or a grading");
     s.triangular = true;
-    s.diameter = g["diameter"].quantity_positive(D::length);
+    s.diameter = g["diameter"].quantity(D::length, ranges::disc_diameter);
     s.sizes = structures::SizeDistribution::uniform(s.diameter, s.diameter);
     return;
   }
   if (g.has("diameter")) {
-    const double d = g["diameter"].quantity_positive(D::length);
+    const double d = g["diameter"].quantity(D::length, ranges::disc_diameter);
     if (g.has("min_diameter") || g.has("max_diameter") || g.has("grading"))
       g.fail("give either `diameter` or `min_diameter`/`max_diameter` or `grading`");
     s.sizes = structures::SizeDistribution::uniform(d, d);
@@ -47,9 +48,8 @@ void read_gravel(const Node& g, calibrate::SpecimenGeometry& s) {
       const Node& p = points[k];
       if (!p.is_map()) p.fail("expected {diameter: ..., passing: ...}");
       p.allow_only({"diameter", "passing"});
-      const double dia = p["diameter"].quantity_positive(D::length);
-      const double pass = p["passing"].quantity(D::dimensionless);
-      if (!(pass >= 0.0 && pass <= 1.0)) p["passing"].fail("expected a fraction from 0 to 1 (or 0% to 100%)");
+      const double dia = p["diameter"].quantity(D::length, ranges::disc_diameter);
+      const double pass = p["passing"].quantity(D::dimensionless, ranges::passing);  // a fraction, or 0% to 100%
       if (k > 0 && !(dia > d.grading_diameter.back())) p["diameter"].fail("expected diameters in increasing order");
       if (k > 0 && pass < d.grading_passing.back()) p["passing"].fail("expected a non-decreasing passing fraction");
       if (k == 0 && pass != 0.0) p["passing"].fail("the first (finest) point must pass 0");
@@ -62,9 +62,9 @@ void read_gravel(const Node& g, calibrate::SpecimenGeometry& s) {
     s.sizes = d;
     return;
   }
-  const double dmin = g["min_diameter"].quantity_positive(D::length);
+  const double dmin = g["min_diameter"].quantity(D::length, ranges::disc_diameter);
   const Node maxn = g["max_diameter"];
-  const double dmax = maxn.quantity_positive(D::length);
+  const double dmax = maxn.quantity(D::length, ranges::disc_diameter);
   if (dmax < dmin) maxn.fail("expected at least min_diameter (" + std::to_string(dmin * 1e3) + " mm)");
   s.sizes = structures::SizeDistribution::uniform(dmin, dmax);
 }
@@ -72,12 +72,12 @@ void read_gravel(const Node& g, calibrate::SpecimenGeometry& s) {
 void read_model(const Node& m, calibrate::Mix& mix) {
   if (!m.is_map()) m.fail("expected a map of model choices");
   m.allow_only({"bonding_range", "pore_share", "pore_friction", "contact_friction", "dashpot_ratio", "shear_ratio"});
-  if (auto v = m.optional("bonding_range")) mix.alpha = v->range(1.0, 3.0, true, false);
-  if (auto v = m.optional("pore_share")) mix.pore_share = v->range(0.0, 1.0, true, false);
-  if (auto v = m.optional("pore_friction")) mix.pore_friction = v->non_negative();
-  if (auto v = m.optional("contact_friction")) mix.contact_friction = v->non_negative();
-  if (auto v = m.optional("dashpot_ratio")) mix.dashpot_ratio = v->range(0.0, 0.7, false, false);
-  if (auto v = m.optional("shear_ratio")) mix.shear_ratio = v->range(0.0, 10.0, true, false);
+  if (auto v = m.optional("bonding_range")) mix.alpha = v->number(ranges::bonding_range);
+  if (auto v = m.optional("pore_share")) mix.pore_share = v->number(ranges::pore_share);
+  if (auto v = m.optional("pore_friction")) mix.pore_friction = v->number(ranges::friction);
+  if (auto v = m.optional("contact_friction")) mix.contact_friction = v->number(ranges::friction);
+  if (auto v = m.optional("dashpot_ratio")) mix.dashpot_ratio = v->number(ranges::mix_dashpot_ratio);
+  if (auto v = m.optional("shear_ratio")) mix.shear_ratio = v->number(ranges::mix_shear_ratio);
 }
 
 calibrate::Mix read_mix(const Node& root) {
@@ -88,14 +88,14 @@ calibrate::Mix read_mix(const Node& root) {
   mix.name = root.has("mix") ? root["mix"].text() : "";
   // Physical ranges (docs/input-format.md, "mix.yaml"): from soft mortars and masonry to steel,
   // with room on both sides; beyond them is a slip of a unit or an exponent.
-  mix.youngs_modulus = root["youngs_modulus"].quantity_between(D::pressure, 1e7, 1e12, "GPa", 1e9);
-  mix.density = root["density"].quantity_between(D::density, 100.0, 3e4, "kg/m3", 1.0);
+  mix.youngs_modulus = root["youngs_modulus"].quantity(D::pressure, ranges::youngs_modulus);
+  mix.density = root["density"].quantity(D::density, ranges::density);
   if (auto v = root.optional("plane"))
     mix.plane = v->choice({"plane_stress", "plane_strain"}) == "plane_strain" ? calibrate::PlaneMode::plane_strain
                                                                               : calibrate::PlaneMode::plane_stress;
   {
     const Node nu = root["poisson_ratio"];
-    mix.poisson_ratio = nu.range(-1.0, 0.5, true, true);
+    mix.poisson_ratio = nu.number(ranges::poisson_ratio);
     // A network of normal and shear springs has ν ≤ 1/3 as a sheet (ks ≥ 0); in plane strain
     // the sheet's ν is ν/(1 − ν), so ν ≤ 1/4.
     if (mix.plane == calibrate::PlaneMode::plane_stress && mix.poisson_ratio > 1.0 / 3.0 + 1e-12)
@@ -106,13 +106,13 @@ calibrate::Mix read_mix(const Node& root) {
   if (auto y = root.optional("yield_strength")) {
     if (root.has("compressive_strength") || root.has("tensile_strength"))
       y->fail("give either `yield_strength` (steel: tension only) or the concrete strengths, not both");
-    mix.tensile_strength = y->quantity_positive(D::pressure);
+    mix.tensile_strength = y->quantity(D::pressure, ranges::strength);
     mix.compressive_strength = 0.0;
   } else {
     const Node fc = root["compressive_strength"];
-    mix.compressive_strength = fc.quantity_positive(D::pressure);
+    mix.compressive_strength = fc.quantity(D::pressure, ranges::strength);
     if (auto ft = root.optional("tensile_strength")) {
-      mix.tensile_strength = ft->quantity_positive(D::pressure);
+      mix.tensile_strength = ft->quantity(D::pressure, ranges::strength);
       if (!(mix.tensile_strength < mix.compressive_strength))
         ft->fail("expected less than compressive_strength (" + mpa(mix.compressive_strength) + "), got \"" + ft->text() + "\"");
     } else {
@@ -128,7 +128,7 @@ calibrate::Mix read_mix(const Node& root) {
   // Softening pore-springs: the mix's G_f, else fib Model Code 2010 for concrete; steel (tension
   // only) and `fracture_energy: 0 J/m2` keep the paper's one-step break.
   if (auto v = root.optional("fracture_energy")) {
-    mix.fracture_energy = v->quantity_non_negative(D::energy_per_area);
+    mix.fracture_energy = v->quantity(D::energy_per_area, ranges::fracture_energy);
   } else if (mix.compressive_strength > 0.0) {
     mix.fracture_energy = calibrate::fib_fracture_energy(mix.compressive_strength);
     mix.fracture_energy_from_fib = true;
@@ -138,9 +138,7 @@ calibrate::Mix read_mix(const Node& root) {
     if (v->is_scalar() && v->text() == "none") {
       mix.strain_at_peak = 0.0;
     } else {
-      mix.strain_at_peak = v->quantity(D::dimensionless);
-      if (!(mix.strain_at_peak > 0.0 && mix.strain_at_peak < 0.1))
-        v->fail("expected a strain between 0 and 10%, e.g. `2.2 ‰`, or none");
+      mix.strain_at_peak = v->quantity(D::dimensionless, ranges::strain_at_peak);  // e.g. `2.2 ‰`, or none
     }
   } else if (mix.compressive_strength > 0.0) {
     mix.strain_at_peak = calibrate::eurocode_strain_at_peak(mix.compressive_strength);
@@ -150,9 +148,9 @@ calibrate::Mix read_mix(const Node& root) {
   if (auto s = root.optional("specimen")) {
     if (!s->is_map()) s->fail("expected a map, e.g. {width: 100 mm, height: 200 mm}");
     s->allow_only({"width", "height", "thickness"});
-    if (auto v = s->optional("width")) mix.specimen.width = v->quantity_positive(D::length);
-    if (auto v = s->optional("height")) mix.specimen.height = v->quantity_positive(D::length);
-    if (auto v = s->optional("thickness")) mix.specimen.thickness = v->quantity_positive(D::length);
+    if (auto v = s->optional("width")) mix.specimen.width = v->quantity(D::length, ranges::member_length);
+    if (auto v = s->optional("height")) mix.specimen.height = v->quantity(D::length, ranges::member_length);
+    if (auto v = s->optional("thickness")) mix.specimen.thickness = v->quantity(D::length, ranges::member_length);
   }
   {
     const double d = mix.specimen.triangular ? mix.specimen.diameter : mix.specimen.sizes.largest();
@@ -165,12 +163,16 @@ calibrate::Mix read_mix(const Node& root) {
       where.fail(o.str());
     }
   }
+  {
+    const calibrate::SpecimenGeometry& g = mix.specimen;
+    const Node where = root.has("specimen") ? root["specimen"] : (root.has("gravel") ? root["gravel"] : root);
+    ranges::check_disc_count(where, g.width, g.height, g.triangular ? g.diameter : g.sizes.min_diameter);
+  }
   if (auto s = root.optional("seeds")) {
     mix.seeds.clear();
     if (s->is_sequence()) {
       for (const Node& k : s->items()) {
-        const int64_t v = k.integer();
-        if (v < 0) k.fail("expected a seed ≥ 0, got " + k.text());
+        const int64_t v = k.integer(0, ranges::kMaxSeed);
         // Each seed is one packing and one group in NAME.curves.h5: the same seed twice
         // would average a packing with itself and collide in the file after the whole fit.
         for (const uint64_t earlier : mix.seeds)
@@ -179,8 +181,7 @@ calibrate::Mix read_mix(const Node& root) {
       }
       if (mix.seeds.empty()) s->fail("expected at least one seed");
     } else {
-      const int64_t n = s->integer();
-      if (n < 1 || n > 100) s->fail("expected a count from 1 to 100 or a list of seeds, got " + s->text());
+      const int64_t n = s->integer(1, 100);  // a count, or a list of seeds
       for (int64_t k = 1; k <= n; ++k) mix.seeds.push_back(static_cast<uint64_t>(k));
     }
   }

@@ -99,6 +99,14 @@ bool is_folder_kind(OutputKind k) { return k == OutputKind::report_folder || k =
 
 }  // namespace
 
+void check_input(const std::string& path, bool folder_allowed) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": not found");
+  if (const std::string special = special_file(st); !special.empty())
+    throw InputError(path + ": is " + special + ", not a file; give the file itself");
+  if (S_ISDIR(st.st_mode) && !folder_allowed) throw InputError(path + ": is a folder, not a file");
+}
+
 void check_output(const std::string& option, const std::string& path, OutputKind kind,
                   const std::vector<std::string>& inputs, bool force) {
   const std::string at = option + " " + path + ": ";

@@ -30,6 +30,10 @@ enum class OutputKind {
 void check_output(const std::string& option, const std::string& path, OutputKind kind,
                   const std::vector<std::string>& inputs, bool force);
 
+// Throws mdem::InputError, one line "PATH: what is there", when an input is missing, a device,
+// FIFO or socket (reading one would block or never end), or a folder where a file is expected.
+void check_input(const std::string& path, bool folder_allowed);
+
 // Writing a result failed after the work was done (disk full, I/O error): exit status 5, as for
 // `mdem run`; not an InputError, since the input was fine.
 class OutputFailed : public std::runtime_error {

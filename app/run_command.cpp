@@ -15,6 +15,7 @@
 #include <iostream>
 #include <vector>
 
+#include "app/input_ranges.hpp"
 #include "app/output_path.hpp"
 #include "app/progress.hpp"
 #include "app/scenario.hpp"
@@ -119,6 +120,16 @@ static void check_counts(const Scenario& sc, const solver::Simulation& sim, bool
     std::snprintf(buf, sizeof buf, "expected at most %.0e rows of time series in a run, got %.3g; sample the series "
                   "less often", kMaxSeriesRows, rows);
     throw InputError((sc.series_every_at.empty() ? std::string("output.series_every (default): ") : sc.series_every_at) + buf);
+  }
+  // A load whose shortest time spans fewer than kMinStepsPerLoadTime steps is not represented:
+  // a sine of 1e-300 s, or an impulse shorter than a few steps, shakes nothing.
+  if (const LoadTime& lt = sc.shortest_load; lt.seconds > 0.0 && lt.seconds < ranges::kMinStepsPerLoadTime * dt) {
+    std::snprintf(buf, sizeof buf,
+                  "expected %s of at least %.0f time steps, %.3g s (dt = %.3g s, %s), got %.3g s; the run cannot "
+                  "represent a shorter one",
+                  lt.what.c_str(), ranges::kMinStepsPerLoadTime, ranges::kMinStepsPerLoadTime * dt, dt,
+                  sim.time_step().criterion.c_str(), lt.seconds);
+    throw InputError(lt.at + buf);
   }
   if (sc.frames_every < dt) {
     std::snprintf(buf, sizeof buf, "%.3g s is shorter than dt = %.3g s: a frame is written every step (%.3g frames)",

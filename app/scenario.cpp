@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "app/input_ranges.hpp"
 #include "app/material_cache.hpp"
 #include "app/material_file.hpp"
 #include "app/mix_file.hpp"
@@ -55,7 +56,7 @@ struct MaterialSource {
     } else if (node.has("file")) {
       node.allow_only({"file", "stiffness_scale"});
       f = node["file"];
-      if (auto v = node.optional("stiffness_scale")) stiffness_scale = v->positive();
+      if (auto v = node.optional("stiffness_scale")) stiffness_scale = v->number(ranges::stiffness_scale);
     }
     if (!f) return;  // inline micro-parameters, read once the thickness is known
     path = f->resolve_path(f->text());
@@ -128,7 +129,7 @@ structures::PackingSpec read_packing(const Node& n, std::vector<MaterialSource>&
       n.fail("expected `kind: random` with min_diameter/max_diameter, or only `diameter` (the packing the material "
              "was calibrated on, scaled to that mean diameter)");
     const Node dn = n["diameter"];
-    const double d = dn.quantity_positive(D::length);
+    const double d = dn.quantity(D::length, ranges::disc_diameter);
     std::optional<structures::PackingSpec> found;
     const MaterialSource* from = nullptr;
     for (MaterialSource& src : sources) {
@@ -150,10 +151,10 @@ structures::PackingSpec read_packing(const Node& n, std::vector<MaterialSource>&
   }
   const std::string kind = n["kind"].choice({"triangular", "random"});
   if (kind == "triangular") {
-    p = structures::PackingSpec::triangular_lattice(n["diameter"].quantity_positive(D::length));
+    p = structures::PackingSpec::triangular_lattice(n["diameter"].quantity(D::length, ranges::disc_diameter));
   } else {
-    const double dmin = n["min_diameter"].quantity_positive(D::length);
-    const double dmax = n["max_diameter"].quantity_positive(D::length);
+    const double dmin = n["min_diameter"].quantity(D::length, ranges::disc_diameter);
+    const double dmax = n["max_diameter"].quantity(D::length, ranges::disc_diameter);
     if (dmax < dmin) n["max_diameter"].fail("expected max_diameter ≥ min_diameter");
     p = structures::PackingSpec::random_sizes(dmin, dmax);
   }
@@ -166,18 +167,17 @@ structures::GroundSpec read_ground(const std::optional<Node>& n) {
   if (!n) return g;
   n->allow_only({"rows", "margin", "diameter"});
   if (auto v = n->optional("rows")) {
-    const int64_t rows = v->integer();
-    if (rows < 1 || rows > 10) v->fail("expected a whole number of rows from 1 to 10");
+    const int64_t rows = v->integer(1, 10);
     g.rows = static_cast<int>(rows);
   }
-  if (auto v = n->optional("margin")) g.margin = v->quantity_non_negative(D::length);
-  if (auto v = n->optional("diameter")) g.diameter = v->quantity_positive(D::length);
+  if (auto v = n->optional("margin")) g.margin = v->quantity(D::length, ranges::offset_length);
+  if (auto v = n->optional("diameter")) g.diameter = v->quantity(D::length, ranges::disc_diameter);
   return g;
 }
 
 template <typename T>
 void set_length(const Node& s, const char* key, T& field) {
-  if (auto v = s.optional(key)) field = v->quantity_positive(D::length);
+  if (auto v = s.optional(key)) field = v->quantity(D::length, ranges::member_length);
 }
 
 // The bars of an RC template (structure.rebars; docs/method.md, "Reinforcement"): their
@@ -211,14 +211,36 @@ SteelGrade read_steel(const Node& n) {
   }
   n.allow_only({"E", "f_y", "f_u", "eps_u"});
   g.name = "user-given";
-  g.modulus = n["E"].quantity_positive(D::pressure);
-  g.yield = n["f_y"].quantity_positive(D::pressure);
-  g.ultimate = n["f_u"].quantity_positive(D::pressure);
+  g.modulus = n["E"].quantity(D::pressure, ranges::steel_modulus);
+  g.yield = n["f_y"].quantity(D::pressure, ranges::strength);
+  g.ultimate = n["f_u"].quantity(D::pressure, ranges::strength);
   if (g.ultimate < g.yield) n["f_u"].fail("expected f_u ≥ f_y (" + n["f_y"].text() + ")");
-  g.rupture_strain = n["eps_u"].positive();
+  g.rupture_strain = n["eps_u"].number(ranges::rupture_strain);
   if (g.rupture_strain <= g.yield / g.modulus || g.rupture_strain >= 1.0)
     n["eps_u"].fail("expected a strain between the yield strain f_y/E (" + std::to_string(g.yield / g.modulus) + ") and 1");
   return g;
+}
+
+// The disc-count bound (ranges::check_disc_count) before a template allocates: the structure's
+// bounding box with its ground rows and margins, at the smallest disc of its packing or ground,
+// blamed on that diameter's key.
+void check_structure_discs(const Node& s, double width, double height, const structures::PackingSpec& p,
+                           const structures::GroundSpec* ground) {
+  double d = p.kind == structures::PackingKind::triangular ? p.diameter : p.sizes.min_diameter;
+  const Node pk = s["packing"];
+  std::optional<Node> at(pk);
+  if (pk.has("min_diameter")) at.emplace(pk["min_diameter"]);
+  else if (pk.has("diameter")) at.emplace(pk["diameter"]);
+  if (ground) {
+    const double dg = ground->diameter > 0.0 ? ground->diameter : p.typical();
+    width += 2.0 * ground->margin;
+    height += ground->rows * dg;
+    if (dg < d) {
+      d = dg;
+      if (s.has("ground") && s["ground"].has("diameter")) at.emplace(s["ground"]["diameter"]);
+    }
+  }
+  ranges::check_disc_count(*at, width, height, d);
 }
 
 solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<MaterialSource>& sources,
@@ -236,11 +258,12 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     if (auto v = s.optional("platen_rows")) {
-      const int64_t rows = v->integer();
-      if (rows < 1 || rows > 10) v->fail("expected a whole number of rows from 1 to 10");
+      const int64_t rows = v->integer(1, 10);
       spec.platen_rows = static_cast<int>(rows);
     }
     if (auto v = s.optional("grip_faces")) spec.grip_faces = v->boolean();
+    check_structure_discs(s, spec.width, spec.height + 2.0 * spec.platen_rows * spec.packing.typical(), spec.packing,
+                          nullptr);
     return structures::make_specimen(spec, seed);
   }
   if (kind == "frame") {
@@ -251,11 +274,13 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     set_length(s, "height", spec.height);
     set_length(s, "column_width", spec.column_width);
     set_length(s, "beam_depth", spec.beam_depth);
-    if (auto v = s.optional("footing_height")) spec.footing_height = v->quantity_non_negative(D::length);
-    if (auto v = s.optional("footing_overhang")) spec.footing_overhang = v->quantity_non_negative(D::length);
+    if (auto v = s.optional("footing_height")) spec.footing_height = v->quantity(D::length, ranges::offset_length);
+    if (auto v = s.optional("footing_overhang")) spec.footing_overhang = v->quantity(D::length, ranges::offset_length);
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     spec.ground = read_ground(s.optional("ground"));
+    check_structure_discs(s, spec.span + 2.0 * spec.footing_overhang, spec.height + spec.footing_height, spec.packing,
+                          &spec.ground);
     return structures::make_frame(spec, seed);
   }
   if (kind == "wall") {
@@ -266,6 +291,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     set_length(s, "thickness", spec.thickness);
     spec.packing = packing();
     spec.ground = read_ground(s.optional("ground"));
+    check_structure_discs(s, spec.width, spec.height, spec.packing, &spec.ground);
     return structures::make_wall(spec, seed);
   }
   if (kind == "framed_wall") {
@@ -281,6 +307,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     spec.ground = read_ground(s.optional("ground"));
     if (auto v = s.optional("wall_frame_joint"))
       spec.wall_frame_joint = v->choice({"none", "bonded"}) == "none" ? solver::JointKind::none : solver::JointKind::bonded;
+    check_structure_discs(s, spec.span, spec.height, spec.packing, &spec.ground);
     return structures::make_framed_wall(spec, seed);
   }
   if (kind == "rc_pier") {
@@ -293,27 +320,27 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     if (auto r = s.optional("rebars")) {
       r->allow_only({"length", "count", "cover", "diameter", "anchored", "bar_diameter", "bars_per_layer", "spacing",
                      "steel"});
-      if (auto v = r->optional("bar_diameter")) bars->bar_diameter = v->quantity_positive(D::length);
+      if (auto v = r->optional("bar_diameter")) bars->bar_diameter = v->quantity(D::length, ranges::bar_diameter);
       if (r->has("bars_per_layer") && r->has("spacing")) (*r)["spacing"].fail("expected bars_per_layer or spacing, not both");
-      if (auto v = r->optional("bars_per_layer")) bars->per_layer = v->positive();
-      if (auto v = r->optional("spacing")) bars->spacing = v->quantity_positive(D::length);
+      if (auto v = r->optional("bars_per_layer")) bars->per_layer = v->number(ranges::bars_per_layer);
+      if (auto v = r->optional("spacing")) bars->spacing = v->quantity(D::length, ranges::bar_spacing);
       if (auto v = r->optional("steel")) bars->steel = read_steel(*v);
       if (auto v = r->optional("length")) spec.rebars.length = structures::rebar_length_from(v->choice({"long", "short"}), v->path());
       if (auto v = r->optional("count")) {
-        const int64_t c = v->integer();
-        if (c < 1 || c > 50) v->fail("expected a whole number of bars from 1 to 50");
+        const int64_t c = v->integer(1, 50);
         spec.rebars.count = static_cast<int>(c);
       }
       if (auto v = r->optional("cover")) {
-        spec.rebars.cover = v->quantity_positive(D::length);
+        spec.rebars.cover = v->quantity(D::length, ranges::member_length);
         // Here, at the key and in metres: structures/ knows neither the file nor the unit written.
         if (spec.rebars.cover >= 0.5 * spec.width)
           v->fail(fmt::format("expected less than half the width ({:g} m), got {}", 0.5 * spec.width, v->text()));
       }
-      if (auto v = r->optional("diameter")) spec.rebars.diameter = v->quantity_positive(D::length);
+      if (auto v = r->optional("diameter")) spec.rebars.diameter = v->quantity(D::length, ranges::disc_diameter);
       if (auto v = r->optional("anchored")) spec.rebars.anchored = v->boolean();
     }
     spec.ground = read_ground(s.optional("ground"));
+    check_structure_discs(s, spec.width, spec.height, spec.packing, &spec.ground);
     solver::Assembly a = structures::make_rc_pier(spec, seed);
     bars->built = true;
     bars->layers = spec.rebars.count;
@@ -328,14 +355,12 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
   }
   // block: the benchmark lattice (nx × nz equal discs) on ground rows or between platens.
   s.allow_only({"template", "nx", "nz", "diameter", "thickness", "support"});
-  const int64_t nx = s["nx"].integer(), nz = s["nz"].integer();
+  const int64_t nx = s["nx"].integer(1, 10'000'000), nz = s["nz"].integer(1, 10'000'000);
   // At most 10^7 discs (docs/performance.md: far beyond what runs in a day), checked before
   // the lattice is allocated.
-  if (nx < 1 || nx > 10'000'000) s["nx"].fail("expected a whole number from 1 to 10000000, got " + s["nx"].text());
-  if (nz < 1 || nz > 10'000'000) s["nz"].fail("expected a whole number from 1 to 10000000, got " + s["nz"].text());
-  if (nx * nz > 10'000'000)
-    s["nz"].fail("expected at most 10000000 discs in the block, got " + std::to_string(nx) + " x " + std::to_string(nz));
-  const double d = s["diameter"].quantity_positive(D::length);
+  if (static_cast<double>(nx) * static_cast<double>(nz) > ranges::kMaxDiscs)
+    s["nz"].fail(fmt::format("expected at most {:g} discs in the block, got {} x {}", ranges::kMaxDiscs, nx, nz));
+  const double d = s["diameter"].quantity(D::length, ranges::disc_diameter);
   structures::BlockSupport support = structures::BlockSupport::ground;
   if (auto v = s.optional("support")) {
     const std::string w = v->choice({"none", "ground", "platens"});
@@ -343,7 +368,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
               : w == "ground" ? structures::BlockSupport::ground : structures::BlockSupport::platens;
   }
   solver::Assembly a = structures::triangular_block(nx, nz, d, support);
-  if (auto v = s.optional("thickness")) a.thickness = v->quantity_positive(D::length);
+  if (auto v = s.optional("thickness")) a.thickness = v->quantity(D::length, ranges::member_length);
   *mean_diameter = d;
   *packing_spec = structures::PackingSpec::triangular_lattice(d);
   return a;
@@ -465,8 +490,10 @@ std::string record_fact(const records::TimeSeries& read, const records::TimeSeri
 }
 
 // fact: for a record, what was read and applied (record_fact), else left empty.
+// shortest_load: the shortest time the motion holds and the key that sets it (Scenario::shortest_load).
 records::TimeSeries read_ground_motion(const Node& g, std::string* description, std::string* direction,
-                                       std::string* fact) {
+                                       std::string* fact, LoadTime* shortest_load) {
+  const auto located = [](const Node& n) { return input_location(n.file(), n.line(), n.column(), n.path()); };
   g.allow_only({"apply", "kind", "direction", "amplitude", "period", "cycles", "duration", "ramp_cycles", "shape",
                 "start", "file", "format", "unit", "dt", "column", "resample", "scale", "scale_to_pga", "baseline"});
   const std::string kind = g["kind"].choice({"sine", "impulse", "record"});
@@ -477,37 +504,38 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
   std::ostringstream what;
   if (kind == "sine") {
     records::SineSpec spec;
-    spec.amplitude = g["amplitude"].quantity(D::acceleration);
-    // The sine is sampled 400 times a period: a period below 0.1 ms (10 kHz, far above any
-    // ground motion) falls under any time step and shakes nothing, and more than 5·10^7 samples
-    // is a slip of an exponent, refused before the count is cast (docs/input-format.md).
-    spec.period = g["period"].quantity_between(D::time, 1e-4, 1e4, "s", 1.0);
+    spec.amplitude = g["amplitude"].quantity(D::acceleration, ranges::acceleration);
+    // The sine is sampled 400 times a period: more than 5·10^7 samples is a slip of an exponent,
+    // refused before the count is cast (ranges::cycles is the same bound); a period the run's Δt
+    // cannot resolve is refused once Δt is known (Scenario::shortest_load, mdem run).
+    spec.period = g["period"].quantity(D::time, ranges::sine_period);
     constexpr double kMaxSamples = 5e7;  // as records/support_motion.cpp
     if (auto v = g.optional("cycles")) {
-      spec.cycles = v->positive();
-      if (spec.cycles * 400.0 > kMaxSamples) v->fail(fmt::format("expected at most {:g} cycles, got {}", kMaxSamples / 400.0, v->text()));
+      spec.cycles = v->number(ranges::cycles);
     } else if (auto v2 = g.optional("duration")) {
-      spec.duration = v2->quantity_positive(D::time);
+      spec.duration = v2->quantity(D::time, ranges::run_duration);
       if (spec.duration / spec.period * 400.0 > kMaxSamples)
         v2->fail(fmt::format("expected at most {:g} periods ({:g} s), got {}", kMaxSamples / 400.0,
                              kMaxSamples / 400.0 * spec.period, v2->text()));
     } else {
       g.fail("missing required key `cycles` (or `duration`)");
     }
-    if (auto v = g.optional("ramp_cycles")) spec.ramp_cycles = v->non_negative();
+    if (auto v = g.optional("ramp_cycles")) spec.ramp_cycles = v->number(ranges::ramp_cycles);
     spec.dt = spec.period / 400.0;
+    *shortest_load = {spec.period, "the sine's period", located(g["period"])};
     ts = records::make_sine(spec);
     what << "sine " << g["amplitude"].text() << ", period " << g["period"].text();
   } else if (kind == "impulse") {
     records::ImpulseSpec spec;
-    spec.amplitude = g["amplitude"].quantity(D::acceleration);
-    spec.duration = g["duration"].quantity_positive(D::time);
-    if (auto v = g.optional("start")) spec.start = v->quantity_non_negative(D::time);
+    spec.amplitude = g["amplitude"].quantity(D::acceleration, ranges::acceleration);
+    spec.duration = g["duration"].quantity(D::time, ranges::load_duration);
+    if (auto v = g.optional("start")) spec.start = v->quantity(D::time, ranges::load_time);
     if (auto v = g.optional("shape")) {
       const std::string s = v->choice({"rectangular", "half_sine", "triangular"});
       spec.shape = s == "rectangular" ? records::ImpulseShape::rectangular
                    : s == "half_sine" ? records::ImpulseShape::half_sine : records::ImpulseShape::triangular;
     }
+    *shortest_load = {spec.duration, "the impulse's duration", located(g["duration"])};
     ts = records::make_impulse(spec);
     what << "impulse " << g["amplitude"].text() << " for " << g["duration"].text();
   } else {
@@ -539,7 +567,7 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
       if (g.has("unit") && std::abs(unit() - rec.unit_to_si) > 1e-12 * rec.unit_to_si)
         g["unit"].fail("expected the unit the AT2 header states (" + rec.unit + ", " + name +
                        " line 3), got \"" + g["unit"].text() + "\"; leave `unit` out for an AT2 file");
-      if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-9 * rec.dt)
+      if (auto d = g.optional("dt"); d && std::abs(d->quantity(D::time, ranges::time_step) - rec.dt) > 1e-9 * rec.dt)
         d->fail("expected the DT the AT2 header states (" + shortest(rec.dt) + " s, " + name +
                 " line 4), got \"" + d->text() + "\"; leave `dt` out for an AT2 file");
     } else if (format == "csv") {
@@ -547,27 +575,43 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
       if (auto c = g.optional("column")) {
         const std::string text = c->text();
         if (!text.empty() && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
-          const int64_t k = c->integer();
-          if (k < 2 || k > 1000) c->fail("expected a column number from 2 (column 1 is time), got " + c->text());
+          const int64_t k = c->integer(2, 1000);  // column 1 is time
           o.column.number = static_cast<int>(k);
         } else {
           o.column.name = c->text();
         }
       }
-      if (auto v = g.optional("resample")) o.resample_dt = v->quantity_positive(D::time);
-      rec = records::read_time_columns(path, unit(), o);
-      if (auto d = g.optional("dt"); d && std::abs(d->quantity_positive(D::time) - rec.dt) > 1e-6 * rec.dt)
+      if (auto v = g.optional("resample")) o.resample_dt = v->quantity(D::time, ranges::time_step);
+      try {
+        rec = records::read_time_columns(path, unit(), o);
+      } catch (const InputError& e) {
+        // A header name not in the file is the YAML's `column:` key that is wrong: located there,
+        // naming the file's line (records/ knows only the record file).
+        const std::string msg = e.what();
+        const std::size_t key = msg.find(": column");
+        const std::size_t expected = msg.find(": expected", key == std::string::npos ? 0 : key);
+        if (o.column.name.empty() || key == std::string::npos || expected == std::string::npos ||
+            msg.rfind(path + ":", 0) != 0)
+          throw;
+        const std::string line = msg.substr(path.size() + 1, msg.find(':', path.size() + 1) - path.size() - 1);
+        g["column"].fail(msg.substr(expected + 2) + " (" + name + " line " + line + ")");
+      }
+      if (auto d = g.optional("dt"); d && std::abs(d->quantity(D::time, ranges::time_step) - rec.dt) > 1e-6 * rec.dt)
         d->fail("expected the step of the file's time column (" + shortest(rec.dt) + " s" +
                 (o.resample_dt > 0 ? ", after `resample`" : "") + "), got \"" + d->text() +
                 "\"; leave `dt` out for a csv record, or use `resample` to change the step");
     } else {
-      rec = records::read_single_column(path, g["dt"].quantity_positive(D::time), unit());
+      rec = records::read_single_column(path, g["dt"].quantity(D::time, ranges::time_step), unit());
     }
     // The solver's clock starts at t = 0; a record that starts before it would lose its head.
     if (rec.acceleration.t0 < 0)
       f.fail("expected a record starting at t >= 0, got a first time of " + shortest(rec.acceleration.t0) +
              " s (" + name + " line " + std::to_string(rec.first_data_line) + "); shift its time column");
     ts = rec.acceleration;
+    // Its step sets the shortest period it holds (Nyquist: two steps), after `resample`.
+    *shortest_load = {2.0 * rec.acceleration.dt, "twice the record's step (" + shortest(rec.acceleration.dt) + " s" +
+                                                (g.has("resample") ? " after `resample`" : "") + ", its shortest period)",
+                 located(g.has("resample") ? g["resample"] : g.has("dt") ? g["dt"] : f)};
     what << name;
     if (!rec.description.empty()) what << " (" << rec.description << ")";
     read = rec.acceleration;
@@ -575,12 +619,12 @@ records::TimeSeries read_ground_motion(const Node& g, std::string* description, 
     record_name = name;
   }
   if (auto v = g.optional("scale")) {
-    ts = records::scaled(ts, v->number());
+    ts = records::scaled(ts, v->number(ranges::scale_factor));
     if (!std::isfinite(records::peak_abs(ts)))
       v->fail("expected a factor that keeps the motion finite, got " + v->text());
   }
   if (auto v = g.optional("scale_to_pga")) {
-    ts = records::scaled_to_pga(ts, v->quantity_positive(D::acceleration));
+    ts = records::scaled_to_pga(ts, v->quantity(D::acceleration, ranges::pga));
     what << ", scaled to PGA " << v->text();
   }
   *description = what.str();
@@ -613,11 +657,11 @@ void read_pushover(const Node& po, const Node& load, Scenario& sc) {
   const double height = mz / m;
   solver::Actuator& act = model.loads.actuator;
   act.division = division;
-  if (auto v = po.optional("axial_load")) act.axial_force = v->quantity_non_negative(D::force);
-  if (auto v = po.optional("actuator_frequency")) act.frequency = v->quantity_positive(D::frequency);
-  const double start = po.has("start") ? po["start"].quantity_non_negative(D::time)
+  if (auto v = po.optional("axial_load")) act.axial_force = v->quantity(D::force, ranges::axial_force);
+  if (auto v = po.optional("actuator_frequency")) act.frequency = v->quantity(D::frequency, ranges::frequency);
+  const double start = po.has("start") ? po["start"].quantity(D::time, ranges::load_time)
                                        : std::max(0.1, 3.0 * model.loads.gravity_ramp);
-  const double speed = po["speed"].quantity_positive(D::velocity);
+  const double speed = po["speed"].quantity(D::velocity, ranges::load_velocity);
   act.time = {0.0, start};
   act.target = {0.0, 0.0};
   auto go_to = [&](double u) {
@@ -627,22 +671,19 @@ void read_pushover(const Node& po, const Node& load, Scenario& sc) {
   std::ostringstream what;
   if (po.has("drift") == po.has("cycles")) po.fail("expected `drift` (monotonic) or `cycles` (a list of drift amplitudes)");
   if (auto v = po.optional("drift")) {
-    const double drift = v->quantity_positive(D::dimensionless);
-    if (drift > 0.5) v->fail("expected a drift of at most 50 %");
+    const double drift = v->quantity(D::dimensionless, ranges::pushover_drift);
     go_to(drift * height);
     what << "pushover to " << v->text() << " drift";
   } else {
     int repeat = 2;
     if (auto r = po.optional("repeat")) {
-      const int64_t n = r->integer();
-      if (n < 1 || n > 10) r->fail("expected a whole number from 1 to 10");
+      const int64_t n = r->integer(1, 10);
       repeat = static_cast<int>(n);
     }
     const auto items = po["cycles"].items();
     if (items.empty() || items.size() > 50) po["cycles"].fail("expected a list of 1 to 50 drift amplitudes");
     for (const Node& c : items) {
-      const double drift = c.quantity_positive(D::dimensionless);
-      if (drift > 0.5) c.fail("expected a drift of at most 50 %");
+      const double drift = c.quantity(D::dimensionless, ranges::pushover_drift);
       for (int k = 0; k < repeat; ++k) {
         go_to(drift * height);
         go_to(-drift * height);
@@ -671,8 +712,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   model.scenario_text = text;
   model.name = root.has("name") ? root["name"].text() : "unnamed scenario";
   if (auto v = root.optional("seed")) {
-    const int64_t seed = v->integer();
-    if (seed < 0) v->fail("expected a non-negative whole number");
+    const int64_t seed = v->integer(0, ranges::kMaxSeed);
     model.settings.seed = static_cast<uint64_t>(seed);
   }
   // The materials first: a packing without `kind` is the one they were calibrated on.
@@ -765,7 +805,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   }
 
   const Node dur = root["duration"];
-  model.settings.duration = dur.quantity_positive(D::time);
+  model.settings.duration = dur.quantity(D::time, ranges::run_duration);
   sc.duration_at = input_location(dur.file(), dur.line(), dur.column(), dur.path());
 
   // Loads.
@@ -780,7 +820,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     // the members below by those members' own pore-springs (Material::cap). The deck's mass is
     // spread over the cap's discs in proportion to their own, so the cap is uniform and no disc
     // of the structure below is heavier than its material makes it.
-    const double mass = v->quantity_positive(D::mass);
+    const double mass = v->quantity(D::mass, ranges::deck_mass);
     solver::Assembly& a = model.assembly;
     double ztop = -1e300, dmax = 0.0;
     for (std::size_t k = 0; k < a.size(); ++k)
@@ -788,7 +828,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
         ztop = std::max(ztop, a.z[k] + a.radius[k]);
         dmax = std::max(dmax, 2.0 * a.radius[k]);
       }
-    const double depth = load.has("cap_depth") ? load["cap_depth"].quantity_positive(D::length) : 2.0 * dmax;
+    const double depth = load.has("cap_depth") ? load["cap_depth"].quantity(D::length, ranges::member_length) : 2.0 * dmax;
     std::vector<std::size_t> top;
     for (std::size_t k = 0; k < a.size(); ++k)
       if (a.support[k] == 0 && a.z[k] > ztop - depth) top.push_back(k);
@@ -856,15 +896,15 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     if (w == "on" || w == "off" || w == "yes" || w == "no" || w == "true" || w == "false")
       loads.gravity = g->boolean() ? standard_gravity : 0.0;
     else
-      loads.gravity = g->quantity_non_negative(D::acceleration);
+      loads.gravity = g->quantity(D::acceleration, ranges::gravity);
   }
-  if (auto v = load.optional("gravity_ramp")) loads.gravity_ramp = v->quantity_non_negative(D::time);
+  if (auto v = load.optional("gravity_ramp")) loads.gravity_ramp = v->quantity(D::time, ranges::load_time);
   loads.supports.assign(model.assembly.support_names.size(), {});
   for (std::size_t k = 0; k < model.assembly.support_names.size(); ++k)
     if (model.assembly.support_names[k] == "ground") loads.supports[k].kind = solver::SupportMotion::Kind::ground;
   if (auto p = load.optional("platen")) {
     p->allow_only({"velocity"});
-    const double v = (*p)["velocity"].quantity_positive(D::velocity);
+    const double v = (*p)["velocity"].quantity(D::velocity, ranges::load_velocity);
     bool found = false;
     for (std::size_t k = 0; k < model.assembly.support_names.size(); ++k)
       if (model.assembly.support_names[k] == "platen_top") {
@@ -879,7 +919,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     const std::string apply = (*g)["apply"].choice({"support", "body"});
     std::string direction;
     std::string fact;
-    const records::TimeSeries ts = read_ground_motion(*g, &sc.record, &direction, &fact);
+    const records::TimeSeries ts = read_ground_motion(*g, &sc.record, &direction, &fact, &sc.shortest_load);
     if (!fact.empty()) sc.facts.push_back(fact);  // printed by mdem run, kept in /meta/facts and in the report's notes
     record_fact = fact;
     // Sampled finely enough for linear interpolation at the solver's Δt; baseline-corrected
@@ -905,26 +945,26 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
 
   if (auto ts = root.optional("time_step")) {
     ts->allow_only({"safety", "factor", "dt"});
-    if (auto v = ts->optional("safety")) model.settings.dt_safety = v->range(0.0, 1.0, true, false);
-    if (auto v = ts->optional("factor")) model.settings.dt_factor = v->positive();
+    if (auto v = ts->optional("safety")) model.settings.dt_safety = v->number(ranges::dt_safety);
+    if (auto v = ts->optional("factor")) model.settings.dt_factor = v->number(ranges::dt_factor);
     if (auto v = ts->optional("dt")) {
-      model.settings.dt = v->quantity_positive(D::time);
+      model.settings.dt = v->quantity(D::time, ranges::time_step);
       sc.dt_at = input_location(v->file(), v->line(), v->column(), v->path());
     }
   }
   if (auto dm = root.optional("damping")) {
     dm->allow_only({"ratio", "frequency"});
-    if (auto v = dm->optional("ratio")) model.settings.damping_ratio = v->range(0.0, 1.0, false, false);
-    if (auto v = dm->optional("frequency")) model.settings.damping_frequency = v->quantity_positive(D::frequency);
+    if (auto v = dm->optional("ratio")) model.settings.damping_ratio = v->number(ranges::damping_ratio);
+    if (auto v = dm->optional("frequency")) model.settings.damping_frequency = v->quantity(D::frequency, ranges::frequency);
   }
   if (auto out = root.optional("output")) {
     out->allow_only({"frames_every", "series_every"});
     if (auto v = out->optional("frames_every")) {
-      sc.frames_every = v->quantity_positive(D::time);
+      sc.frames_every = v->quantity(D::time, ranges::output_every);
       sc.frames_every_at = input_location(v->file(), v->line(), v->column(), v->path());
     }
     if (auto v = out->optional("series_every")) {
-      sc.series_every = v->quantity_positive(D::time);
+      sc.series_every = v->quantity(D::time, ranges::output_every);
       sc.series_every_at = input_location(v->file(), v->line(), v->column(), v->path());
     }
   }
@@ -932,8 +972,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
   // (solver/threads.hpp); a Simulation built from it directly runs on 1 thread.
   model.settings.threads = 0;
   if (auto v = root.optional("threads"); v && v->text() != "auto") {
-    const int64_t th = v->integer();
-    if (th < 1 || th > 1024) v->fail("expected auto or a whole number of threads from 1 to 1024");
+    const int64_t th = v->integer(1, 1024);  // or auto
     model.settings.threads = static_cast<int>(th);
   }
   // Said once the whole file is read: bad input further down stays a single line.
@@ -945,7 +984,8 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
 
 records::TimeSeries read_ground_motion(const Node& ground_motion) {
   std::string description, direction, fact;
-  return read_ground_motion(ground_motion, &description, &direction, &fact);
+  LoadTime shortest;
+  return read_ground_motion(ground_motion, &description, &direction, &fact, &shortest);
 }
 
 Scenario load_scenario(const std::string& path, const ScenarioOptions& options) {

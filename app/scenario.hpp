@@ -11,6 +11,14 @@
 
 namespace mdem::app {
 
+// The shortest time a load holds, which Δt must resolve (ranges::kMinStepsPerLoadTime; mdem run
+// checks it once Δt is known): a sine's period, an impulse's duration, twice a record's step.
+struct LoadTime {
+  double seconds = 0.0;  // 0: no such load
+  std::string what;      // "the sine's period"
+  std::string at;        // "file:line:column: key: " of the key that sets it
+};
+
 struct Scenario {
   solver::Model model;
   double frames_every = 0.01;     // s
@@ -23,6 +31,7 @@ struct Scenario {
   // "file:line:column: key: " of the keys whose sense is only known once Δt is (the step and
   // frame counts, run_command.cpp); "" for a key left at its default.
   std::string duration_at, dt_at, frames_every_at, series_every_at;
+  LoadTime shortest_load;
 };
 
 struct ScenarioOptions {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "app/input_ranges.hpp"
 #include "app/run_command.hpp"
 #include "app/scenario.hpp"
 #include "app/yaml_reader.hpp"
@@ -174,13 +175,13 @@ SweepSpec read_sweep_file(const std::string& path) {
   if (auto p = im.optional("period")) {
     if (spec.measure == IntensityMeasure::pga) p->fail("expected only with measure: Sa (the period of Sa(T1, 5%))");
     if (p->text() == "measured") spec.period_measured = true;
-    else spec.period = p->quantity_between(D::time, 0.01, 10.0, "s", 1.0);
+    else spec.period = p->quantity(D::time, ranges::im_period);
   } else if (spec.measure == IntensityMeasure::sa) {
     im.fail("missing required key `period` (T1 of Sa(T1, 5%), e.g. 0.5 s, or measured)");
   }
   if (auto w = im.optional("period_window")) {
     if (!spec.period_measured) w->fail("expected only with period: measured (the length of its free-vibration run)");
-    spec.period_window = w->quantity_between(D::time, 0.01, 100.0, "s", 1.0);
+    spec.period_window = w->quantity(D::time, ranges::period_window);
     spec.period_window_text = w->text();
   }
   if (im.has("hunt") == im.has("levels"))
@@ -190,15 +191,14 @@ SweepSpec read_sweep_file(const std::string& path) {
     if (!h->is_map()) h->fail("expected {start: 0.1 g, step: 0.1 g, max: 2 g, fill: 2}");
     h->allow_only({"start", "step", "max", "fill"});
     SweepSpec::Hunt hunt;
-    hunt.start = (*h)["start"].quantity_positive(D::acceleration) / standard_gravity;
-    hunt.step = (*h)["step"].quantity_positive(D::acceleration) / standard_gravity;
-    hunt.max = (*h)["max"].quantity_positive(D::acceleration) / standard_gravity;
+    hunt.start = (*h)["start"].quantity(D::acceleration, ranges::pga) / standard_gravity;
+    hunt.step = (*h)["step"].quantity(D::acceleration, ranges::pga) / standard_gravity;
+    hunt.max = (*h)["max"].quantity(D::acceleration, ranges::pga) / standard_gravity;
     if (hunt.max < hunt.start) (*h)["max"].fail("expected at least start (" + (*h)["start"].text() + ")");
     if ((hunt.max - hunt.start) / hunt.step > 1000)
       (*h)["step"].fail("expected at most 1000 steps from start to max, got " + fmt::format("{:.0f}", (hunt.max - hunt.start) / hunt.step));
     if (auto f = h->optional("fill")) {
-      const int64_t n = f->integer();
-      if (n < 0 || n > 20) f->fail("expected a whole number from 0 to 20");
+      const int64_t n = f->integer(0, 20);
       hunt.fill = static_cast<int>(n);
     }
     spec.hunt = hunt;
@@ -207,7 +207,7 @@ SweepSpec read_sweep_file(const std::string& path) {
   if (!spec.hunt && (!levels.is_sequence() || levels.items().empty()))
     levels.fail("expected a list of intensities, e.g. [0.1 g, 0.2 g, 0.4 g]");
   for (const Node& l : spec.hunt ? std::vector<Node>{} : levels.items()) {
-    const double g = l.quantity_positive(D::acceleration) / standard_gravity;
+    const double g = l.quantity(D::acceleration, ranges::pga) / standard_gravity;
     for (double earlier : spec.levels)
       if (level_text(earlier) == level_text(g)) l.fail("expected each level once, got " + l.text() + " again");
     spec.levels.push_back(g);
@@ -217,23 +217,20 @@ SweepSpec read_sweep_file(const std::string& path) {
     if (!s->is_sequence() || s->items().empty()) s->fail("expected a list of packing seeds, e.g. [1, 2, 3]");
     spec.seeds.clear();
     for (const Node& item : s->items()) {
-      const int64_t seed = item.integer();
-      if (seed < 0 || seed > 2147483647) item.fail("expected a whole number from 0 to 2147483647");
+      const int64_t seed = item.integer(0, 2147483647);
       if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) != spec.seeds.end())
         item.fail("expected each seed once, got " + item.text() + " again");
       spec.seeds.push_back(static_cast<int>(seed));
     }
   }
   if (auto d = root.optional("duration")) {
-    d->quantity_positive(D::time);
+    d->quantity(D::time, ranges::run_duration);
     spec.duration = d->text();
   }
   if (auto c = root.optional("collapse")) {
     if (!c->is_map()) c->fail("expected {drift: 10 %}");
     c->allow_only({"drift"});
-    spec.collapse_drift = (*c)["drift"].quantity(D::dimensionless);
-    if (!(spec.collapse_drift > 0.0 && spec.collapse_drift <= 1.0))
-      (*c)["drift"].fail("expected a drift ratio above 0 and at most 100 %, got " + (*c)["drift"].text());
+    spec.collapse_drift = (*c)["drift"].quantity(D::dimensionless, ranges::drift);
   }
   if (auto c = root.optional("checkpoint_every")) {
     int64_t steps = 0;

@@ -89,6 +89,9 @@ Node Node::load_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(input_location(path, 0, 0, "") + "file not found");
   if (fs::is_directory(path, ec)) throw InputError(input_location(path, 0, 0, "") + "is a folder, not a file");
+  // A FIFO or a device would block the read, or never end: every YAML input is a regular file.
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(input_location(path, 0, 0, "") + "is a device, FIFO or socket, not a file; give the file itself");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -277,29 +280,6 @@ double Node::number() const {
   return *v;
 }
 
-double Node::positive() const {
-  const double v = number();
-  if (!(v > 0)) fail("expected a positive number, got " + describe());
-  return v;
-}
-
-double Node::non_negative() const {
-  const double v = number();
-  if (!(v >= 0)) fail("expected a non-negative number, got " + describe());
-  return v;
-}
-
-double Node::range(double lo, double hi, bool open_lo, bool open_hi) const {
-  const double v = number();
-  const bool above = open_lo ? v > lo : v >= lo;
-  const bool below = open_hi ? v < hi : v <= hi;
-  if (!above || !below) {
-    fail(fmt::format("expected a number in {}{}, {}{}, got {}", open_lo ? '(' : '[', lo, hi, open_hi ? ')' : ']',
-                     describe()));
-  }
-  return v;
-}
-
 double Node::quantity(Dimension d) const {
   if (!is_scalar()) fail("expected " + std::string(dimension_name(d)) + ", got " + describe());
   try {
@@ -316,25 +296,39 @@ std::string qualified(std::string_view adjective, Dimension d) {
   const std::string_view name = dimension_name(d);
   return std::string(adjective) + " " + std::string(name.substr(name.find(' ') + 1));
 }
+
+
+// "a length" → "a positive length up to 1000 m"; "a number from 1 to 3"; "a number in (1, 10]".
+std::string range_text(Dimension d, const Range& r) {
+  const auto end = [&](double v) { return fmt::format("{:g}", v / r.scale); };
+  const std::string unit = *r.unit ? std::string(" ") + r.unit : std::string();
+  if (r.lo == 0.0)
+    return qualified(r.open_lo ? "a positive" : "a non-negative", d) + (r.open_hi ? " below " : " up to ") + end(r.hi) + unit;
+  const std::string noun = d == Dimension::dimensionless ? "a number" : std::string(dimension_name(d));
+  if (!r.open_lo && !r.open_hi) return noun + " from " + end(r.lo) + " to " + end(r.hi) + unit;
+  return noun + " in " + (r.open_lo ? "(" : "[") + end(r.lo) + ", " + end(r.hi) + (r.open_hi ? ")" : "]") + unit;
+}
+
+bool inside(double v, const Range& r) {
+  return (r.open_lo ? v > r.lo : v >= r.lo) && (r.open_hi ? v < r.hi : v <= r.hi);
+}
 }  // namespace
 
-double Node::quantity_positive(Dimension d) const {
-  const double v = quantity(d);
-  if (!(v > 0)) fail("expected " + qualified("a positive", d) + ", got " + describe());
+double Node::number(const Range& r) const {
+  const double v = number();
+  if (!inside(v, r)) fail("expected " + range_text(Dimension::dimensionless, r) + ", got " + describe());
   return v;
 }
 
-double Node::quantity_non_negative(Dimension d) const {
+double Node::quantity(Dimension d, const Range& r) const {
   const double v = quantity(d);
-  if (!(v >= 0)) fail("expected " + qualified("a non-negative", d) + ", got " + describe());
+  if (!inside(v, r)) fail("expected " + range_text(d, r) + ", got " + describe());
   return v;
 }
 
-double Node::quantity_between(Dimension d, double lo, double hi, const char* unit, double scale) const {
-  const double v = quantity(d);
-  if (!(v >= lo && v <= hi))
-    fail(fmt::format("expected {} from {:g} to {:g} {}, got {}", qualified("a", d), lo / scale, hi / scale, unit,
-                     describe()));
+int64_t Node::integer(int64_t lo, int64_t hi) const {
+  const int64_t v = integer();
+  if (v < lo || v > hi) fail(fmt::format("expected a whole number from {} to {}, got {}", lo, hi, describe()));
   return v;
 }
 

@@ -16,6 +16,15 @@
 
 namespace mdem::app {
 
+// The physical range of one key (SI), each end open or closed; `unit` and `scale` (SI per unit)
+// say how the message writes it. The table of every key's range is app/input_ranges.hpp.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+  bool open_lo = false, open_hi = false;
+  const char* unit = "";
+  double scale = 1.0;
+};
+
 // A YAML node together with where it came from: the file, its key path ("load.ground_motion.amplitude",
 // "seeds[2]"; "" for the root) and its 1-based line and column (0 when unknown). Every getter checks
 // the node's type and value and throws mdem::InputError with the whole message line, e.g.
@@ -47,19 +56,16 @@ class Node {
 
   std::string text() const;  // any scalar, as written
   double number() const;     // plain finite number, no unit
-  double positive() const;   // number > 0
-  double non_negative() const;
-  // Number in the interval from lo to hi, each end open or closed, e.g. Poisson's ratio in (-1, 0.5).
-  double range(double lo, double hi, bool open_lo, bool open_hi) const;
   double quantity(Dimension d) const;  // "25 mm" → 0.025 (SI), via parse_quantity
-  double quantity_positive(Dimension d) const;
-  double quantity_non_negative(Dimension d) const;
-  // A quantity within [lo, hi] (SI): the physical range of a material property, so that a slip
-  // of the exponent (1e300 GPa) stops here, at its key, and not deep in a virtual test. The
-  // message gives the range in `unit` (SI value / scale): "expected a pressure from 0.01 to
-  // 1000 GPa, got "1e300 GPa"".
-  double quantity_between(Dimension d, double lo, double hi, const char* unit, double scale) const;
+  // The one checked conversion of a user-facing number: finite, inside the key's physical range
+  // (app/input_ranges.hpp, the table docs/input-format.md "Ranges" shows), else an error at the
+  // key: "expected a length from 0.1 to 10000 mm, got "1e9 m"". A slip of the exponent (1e300 GPa)
+  // stops here, at its key, and not deep in a virtual test or as a step count.
+  double number(const Range& r) const;               // plain number, no unit
+  double quantity(Dimension d, const Range& r) const;  // with its unit
   int64_t integer() const;  // whole number, "3" (not "3.0")
+  // A count from lo to hi, checked as a whole number before any cast to a narrower type.
+  int64_t integer(int64_t lo, int64_t hi) const;
   bool boolean() const;     // yes/no, true/false, on/off (any case)
   // One of the listed words, returned as written: "expected one of triangular, random, got "trangular"".
   std::string choice(std::initializer_list<std::string_view> options) const;

@@ -87,6 +87,23 @@ const std::string kTinyMix =
     "specimen: {width: 50 mm, height: 80 mm, thickness: 100 mm}\n"
     "seeds: [1]\n";
 
+// A soft block of 70 discs on shaking ground (Δt ≈ 2e-5 s, as in test_sweep.cpp), 2 ms long;
+// its ground motion on line 10.
+std::string soft_block(const std::string& motion) {
+  return "name: soft block\n"
+         "seed: 1\n"
+         "structure: {template: block, nx: 5, nz: 14, diameter: 50 mm, thickness: 0.1 m, support: ground}\n"
+         "materials:\n"
+         "  block: {density: 2400 kg/m3, kn_pore: 2e7 N/m, ks_pore: 0.8e7 N/m, kn_contact: 2e7 N/m,\n"
+         "          ks_contact: 0.8e7 N/m, alpha: 1.05, beta: 1.002, cohesion: 300 N, pore_friction: 0.5,\n"
+         "          contact_friction: 0.5, dashpot_ratio: 0.05}\n"
+         "load:\n"
+         "  gravity: on\n"
+         "  ground_motion: " + motion + "\n"
+         "duration: 2 ms\n"
+         "output: {frames_every: 1 ms, series_every: 1 ms}\n";
+}
+
 // Every file in the folder, so that "nothing left behind" means nothing, lock files included.
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;
@@ -108,6 +125,7 @@ struct Case {
   std::string args;
   std::vector<std::string> says;
   int status = 2;
+  int lines = 1;  // 2 for a record: its "as read" line comes before a refusal that needs Δt
 };
 
 void expect_refusal(const mdem::test::ScratchDir& dir, const Case& c) {
@@ -116,7 +134,7 @@ void expect_refusal(const mdem::test::ScratchDir& dir, const Case& c) {
   const Cli r = run_mdem(dir, c.args);
   EXPECT_EQ(r.status, c.status) << c.name << ": mdem " << c.args << "\n" << r.err;
   // One line: the message, and nothing printed before it (no run started).
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), c.lines) << c.name << "\n" << r.err;
   for (const std::string& piece : c.says) EXPECT_NE(r.err.find(piece), std::string::npos) << c.name << ": " << r.err;
   EXPECT_EQ(joined(listing(dir.path())), joined(before)) << c.name << ": files appeared or went";
 }
@@ -129,11 +147,16 @@ TEST(CheckedNumbers, AbsurdValuesAreRefusedAtTheirKeyAndWriteNothing) {
   const std::string b = block();
   const std::vector<Case> cases = {
       {"duration 1e300 s", "a.yaml", replaced(b, "duration: 0.4 ms", "duration: 1e300 s"), "run a.yaml -q -o a.h5",
-       {"a.yaml:27:11: duration: expected at most 1e+10 steps"}},
+       {"a.yaml:27:11: duration: expected a positive time up to 1e+06 s, got \"1e300 s\""}},
+      {"duration 1e6 s: too many steps", "a.yaml", replaced(b, "duration: 0.4 ms", "duration: 1e6 s"),
+       "run a.yaml -q -o a.h5", {"a.yaml:27:11: duration: expected at most 1e+10 steps"}},
       {"--duration 1e13", "b.yaml", b, "run b.yaml -q -o b.h5 --duration 1e13", {"--duration: expected at most"}},
       {"--duration nan", "c.yaml", b, "run c.yaml -q -o c.h5 --duration nan", {"--duration", "nan"}},
       {"--duration inf", "c.yaml", b, "run c.yaml -q -o c.h5 --duration inf", {"--duration", "inf"}},
       {"time_step.dt 1e-300 s", "d.yaml", b + "time_step: {dt: 1e-300 s}\n", "run d.yaml -q -o d.h5",
+       {"d.yaml:29:17: time_step.dt: expected a time from 1e-12 to 1 s, got \"1e-300 s\""}},
+      {"time_step.dt 1e-9 s: too many steps", "d.yaml",
+       replaced(b, "duration: 0.4 ms", "duration: 100 s") + "time_step: {dt: 1e-9 s}\n", "run d.yaml -q -o d.h5",
        {"d.yaml:29:17: time_step.dt: expected at most 1e+10 steps"}},
       {"density 1e-300 kg/m3", "e.yaml", replaced(b, "density: 2400 kg/m3", "density: 1e-300 kg/m3"),
        "run e.yaml -q -o e.h5", {"e.yaml:13:14: materials.concrete.density: expected a density from 100 to"}},
@@ -142,7 +165,7 @@ TEST(CheckedNumbers, AbsurdValuesAreRefusedAtTheirKeyAndWriteNothing) {
       {"--checkpoint-every 0.1s", "f.yaml", b, "run f.yaml -q -o f.h5 --checkpoint-every 0.1s",
        {"--checkpoint-every: expected at least"}},
       {"frames_every: a frame a step for 1e13 s", "g.yaml",
-       replaced(replaced(b, "duration: 0.4 ms", "duration: 1 s"), "frames_every: 0.1 ms", "frames_every: 1e-12 s"),
+       replaced(replaced(b, "duration: 0.4 ms", "duration: 1 s"), "frames_every: 0.1 ms", "frames_every: 1e-8 s"),
        "run g.yaml -q -o g.h5", {"g.yaml:28:24: output.frames_every: expected at most 1e+05 frames"}},
       {"series_every: 1 us for 1000 s", "gs.yaml",
        replaced(replaced(b, "duration: 0.4 ms", "duration: 1000 s"), "frames_every: 0.1 ms, series_every: 10 us",
@@ -169,7 +192,7 @@ TEST(CheckedNumbers, TemplateAndLoadValuesAreRefusedAtTheirKey) {
       {"rebars.cover wider than half the pier", "c.yaml", replaced(pier, "cover: 125 mm", "cover: 600 mm"),
        "run c.yaml -q -o c.h5", {"c.yaml:15:", "structure.rebars.cover: expected less than half the width (0.5 m), got 600 mm"}},
       {"cycles 1e15", "y.yaml", replaced(pier, "cycles: 5,", "cycles: 1e15,"), "run y.yaml -q -o y.h5",
-       {"y.yaml:22:", "load.ground_motion.cycles: expected at most 125000 cycles"}},
+       {"y.yaml:22:", "load.ground_motion.cycles: expected a positive number up to 125000, got \"1e15\""}},
       {"sine period 1e-300 s", "q.yaml", replaced(pier, "period: 0.2 s", "period: 1e-300 s"), "run q.yaml -q -o q.h5",
        {"q.yaml:22:", "load.ground_motion.period: expected a time from 0.0001 to 10000 s"}},
       {"nx 1e9", "n.yaml", replaced(b, "nx: 12", "nx: 1000000000"), "run n.yaml -q -o n.h5",
@@ -185,10 +208,10 @@ TEST(CheckedNumbers, TemplateAndLoadValuesAreRefusedAtTheirKey) {
 // A frame cadence below Δt is allowed (a frame every step) but said, at its key.
 TEST(CheckedNumbers, FramesEveryBelowTheTimeStepIsAWarning) {
   const mdem::test::ScratchDir dir;
-  std::ofstream(dir / "s.yaml") << replaced(block(), "frames_every: 0.1 ms", "frames_every: 1e-12 s");
+  std::ofstream(dir / "s.yaml") << replaced(block(), "frames_every: 0.1 ms", "frames_every: 1e-8 s");
   const Cli r = run_mdem(dir, "run s.yaml -q -o s.h5");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: s.yaml:28:24: output.frames_every: 1e-12 s is shorter than dt"), std::string::npos)
+  EXPECT_NE(r.err.find("warning: s.yaml:28:24: output.frames_every: 1e-08 s is shorter than dt"), std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::exists(dir / "s.h5"));
 }
@@ -498,4 +521,179 @@ TEST(YamlLimits, AnAliasBombIsRefusedWithALocatedError) {
   }
   // The same shape two levels deep is an ordinary file.
   EXPECT_NO_THROW(mdem::app::Node::load_string("a: &a [1, 2]\nb: [*a, *a]\n", "small.yaml"));
+}
+
+// Every key family goes through the one checked conversion (app/input_ranges.hpp): one case per
+// family, each a slip of a unit or an exponent, refused at its key with file:line:column before
+// anything is built or written.
+TEST(CheckedNumbers, EveryKeyFamilyIsRangeCheckedAtItsKey) {
+  const mdem::test::ScratchDir dir;
+  const std::string b = block();
+  const std::string pier = replaced(read_text(kSource / "scenarios/paper/fig10-rc-short-rebars-sine.yaml"),
+                                    "../../materials/", (kSource / "materials").string() + "/");
+  const std::string impulse = "  ground_motion: {apply: body, kind: impulse, amplitude: 1 g, duration: 1 ms}\n";
+  const std::string with_impulse = replaced(b, "  platen: {velocity: 0.5 m/s}\n", "  platen: {velocity: 0.5 m/s}\n" + impulse);
+  const std::string c30 = read_text(kSource / "materials/c30-triangular.material.yaml");
+  std::ofstream(dir / "bad.material.yaml") << replaced(c30, "kn_pore: ", "kn_pore: 1e30 N/m #");
+  const std::vector<Case> cases = {
+      // scenario.yaml: lengths, counts, inline micro-parameters, loads, numerics, output.
+      {"disc diameter 20 m", "a.yaml", replaced(b, "diameter: 10 mm", "diameter: 20 m"), "run a.yaml -q -o a.h5",
+       {"a.yaml:8:13: structure.diameter: expected a length from 0.1 to 10000 mm, got \"20 m\""}},
+      {"member thickness 1e5 m", "a.yaml", replaced(b, "thickness: 0.1 m", "thickness: 1e5 m"), "run a.yaml -q -o a.h5",
+       {"a.yaml:9:14: structure.thickness: expected a length from 0.001 to 1000 m"}},
+      {"seed -3", "a.yaml", replaced(b, "seed: 3", "seed: -3"), "run a.yaml -q -o a.h5",
+       {"a.yaml:3:7: seed: expected a whole number from 0 to 9007199254740992"}},
+      {"kn_pore 1.6e30 N/m", "a.yaml", replaced(b, "kn_pore: 1.6e9 N/m", "kn_pore: 1.6e30 N/m"), "run a.yaml -q -o a.h5",
+       {"a.yaml:14:14: materials.concrete.kn_pore: expected a positive stiffness up to 1e+16 N/m"}},
+      {"alpha 5", "a.yaml", replaced(b, "alpha: 1.05", "alpha: 5"), "run a.yaml -q -o a.h5",
+       {"a.yaml:18:12: materials.concrete.alpha: expected a number from 1 to 3, got \"5\""}},
+      {"pore_friction 1e9", "a.yaml", replaced(b, "pore_friction: 0.5", "pore_friction: 1e9"), "run a.yaml -q -o a.h5",
+       {"a.yaml:21:20: materials.concrete.pore_friction: expected a non-negative number up to 10"}},
+      {"gravity 1e5 m/s2", "a.yaml", replaced(b, "gravity: off", "gravity: 1e5 m/s2"), "run a.yaml -q -o a.h5",
+       {"a.yaml:25:12: load.gravity: expected a non-negative acceleration up to 98.0665 m/s2"}},
+      {"platen velocity 5 km/s", "a.yaml", replaced(b, "velocity: 0.5 m/s", "velocity: 5000 m/s"), "run a.yaml -q -o a.h5",
+       {"a.yaml:26:22: load.platen.velocity: expected a positive velocity up to 100 m/s"}},
+      {"impulse amplitude 100 g", "a.yaml", replaced(with_impulse, "amplitude: 1 g", "amplitude: 100 g"),
+       "run a.yaml -q -o a.h5", {"a.yaml:27:", "load.ground_motion.amplitude: expected an acceleration from -10 to 10 g"}},
+      {"damping ratio 2", "a.yaml", b + "damping: {ratio: 2}\n", "run a.yaml -q -o a.h5",
+       {"a.yaml:29:18: damping.ratio: expected a non-negative number up to 1, got \"2\""}},
+      {"time_step.safety 0", "a.yaml", b + "time_step: {safety: 0}\n", "run a.yaml -q -o a.h5",
+       {"a.yaml:29:21: time_step.safety: expected a positive number up to 1"}},
+      {"threads 5000", "a.yaml", b + "threads: 5000\n", "run a.yaml -q -o a.h5",
+       {"a.yaml:29:10: threads: expected a whole number from 1 to 1024"}},
+      {"pier bar_diameter 1 m", "p.yaml", replaced(pier, "bar_diameter: 25 mm", "bar_diameter: 1 m"),
+       "run p.yaml -q -o p.h5", {"p.yaml:15:", "structure.rebars.bar_diameter: expected a length from 1 to 200 mm"}},
+      {"pier top_mass 1e12 kg", "p.yaml", replaced(pier, "top_mass: 35000 kg", "top_mass: 1e12 kg"),
+       "run p.yaml -q -o p.h5", {"p.yaml:21:13: load.top_mass: expected a mass from 0.001 to 1e+09 kg"}},
+      {"pier scale_to_pga 50 g", "p.yaml", replaced(pier, "ramp_cycles: 1}", "ramp_cycles: 1, scale_to_pga: 50 g}"),
+       "run p.yaml -q -o p.h5", {"p.yaml:22:", "load.ground_motion.scale_to_pga: expected a positive acceleration up to 10 g"}},
+      {"pier damping frequency 1 GHz", "p.yaml", replaced(pier, "frequency: 5 Hz", "frequency: 1e9 Hz"),
+       "run p.yaml -q -o p.h5", {"p.yaml:24:", "damping.frequency: expected a frequency from 0.001 to 1e+06 Hz"}},
+      // material.yaml (the member's file), mix.yaml.
+      {"material kn_pore 1e30 N/m", "m.yaml",
+       replaced(pier, (kSource / "materials/c30-triangular.material.yaml").string(), "bad.material.yaml"),
+       "run m.yaml -q -o m.h5", {"bad.material.yaml:", "micro.kn_pore: expected a positive stiffness up to 1e+16 N/m"}},
+      {"mix poisson_ratio 0.6", "p.mix.yaml", replaced(kTinyMix, "poisson_ratio: 0.2", "poisson_ratio: 0.6"),
+       "calibrate p.mix.yaml -o p.material.yaml", {"p.mix.yaml:3:16: poisson_ratio: expected a number in (-1, 0.5)"}},
+      {"mix compressive_strength 1e12 MPa", "p.mix.yaml", replaced(kTinyMix, "30 MPa", "1e12 MPa"),
+       "calibrate p.mix.yaml -o p.material.yaml",
+       {"p.mix.yaml:5:23: compressive_strength: expected a positive pressure up to 10000 MPa"}},
+      {"mix fracture_energy 1e9 J/m2", "p.mix.yaml", kTinyMix + "fracture_energy: 1e9 J/m2\n",
+       "calibrate p.mix.yaml -o p.material.yaml",
+       {"p.mix.yaml:10:18: fracture_energy: expected a non-negative energy per area up to 1e+06 J/m2"}},
+      {"mix grading passing 150 %", "p.mix.yaml",
+       replaced(kTinyMix, "gravel: {packing: triangular, diameter: 10 mm}",
+                "gravel: {grading: [{diameter: 5 mm, passing: 0}, {diameter: 8 mm, passing: 150 %}]}"),
+       "calibrate p.mix.yaml -o p.material.yaml", {"p.mix.yaml:7:", "gravel.grading[1].passing: expected a non-negative number up to 1"}},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
+}
+
+// The disc-count bound holds for every structure template, not only the block: a packing that
+// would fill the structure with more than 10^7 discs is refused at its diameter before anything
+// is allocated (the refusal takes milliseconds, not the minutes or the memory of the packing).
+TEST(CheckedNumbers, EveryTemplateBoundsItsDiscCountAtThePackingKey) {
+  const mdem::test::ScratchDir dir;
+  const auto bundled = [](const std::string& name) {  // its materials by absolute path
+    std::string text = read_text(kSource / "scenarios/paper" / name);
+    for (std::size_t at; (at = text.find("../../materials/")) != std::string::npos;)
+      text.replace(at, 16, (kSource / "materials").string() + "/");
+    return text;
+  };
+  const std::vector<Case> cases = {
+      {"rc_pier at 0.2 mm", "p.yaml", replaced(bundled("fig10-rc-short-rebars-sine.yaml"), "diameter: 50 mm", "diameter: 0.2 mm"),
+       "run p.yaml -q -o p.h5 --allow-uncalibrated", {"p.yaml:12:41: structure.packing.diameter: expected at most 1e+07 discs"}},
+      {"frame at 0.5 mm", "f.yaml", replaced(bundled("fig5-frame-impulse.yaml"), "diameter: 50 mm", "diameter: 0.5 mm"),
+       "run f.yaml -q -o f.h5 --allow-uncalibrated", {"f.yaml:13:41: structure.packing.diameter: expected at most 1e+07 discs"}},
+      {"random wall at 0.5 mm", "w.yaml", replaced(bundled("fig7-wall-random-sine.yaml"), "diameter: 60 mm", "diameter: 0.5 mm"),
+       "run w.yaml -q -o w.h5", {"w.yaml:12:", "structure.packing.diameter: expected at most 1e+07 discs"}},
+      {"framed wall at 0.5 mm", "fw.yaml", replaced(bundled("fig8-framed-wall-sine.yaml"), "diameter: 60 mm", "diameter: 0.5 mm"),
+       "run fw.yaml -q -o fw.h5 --allow-uncalibrated", {"fw.yaml:13:41: structure.packing.diameter: expected at most 1e+07 discs"}},
+      {"calibration specimen of 1 km", "s.mix.yaml",
+       replaced(kTinyMix, "specimen: {width: 50 mm, height: 80 mm", "specimen: {width: 1000 m, height: 1000 m"),
+       "calibrate s.mix.yaml -o s.material.yaml", {"s.mix.yaml:8:11: specimen: expected at most 1e+07 discs"}},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
+}
+
+// A load the run's Δt cannot represent is refused once Δt is known, at the key that sets it,
+// naming both numbers: a sine period, an impulse duration, a record's step (its shortest period
+// is two steps).
+TEST(CheckedNumbers, LoadTimesShorterThanTwentyStepsAreRefusedAtTheirKey) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "ten.txt") << "0.1\n0.2\n0.3\n0.2\n0.1\n0\n-0.1\n-0.2\n-0.1\n0\n";
+  const std::vector<Case> cases = {
+      {"sine period 0.2 ms", "p.yaml", soft_block("{apply: support, kind: sine, amplitude: 1 g, period: 0.2 ms, cycles: 2}"),
+       "run p.yaml -q -o p.h5",
+       {"p.yaml:10:", "load.ground_motion.period: expected the sine's period of at least 20 time steps", "got 0.0002 s"}},
+      {"impulse of 0.1 ms", "i.yaml", soft_block("{apply: body, kind: impulse, amplitude: 1 g, duration: 0.1 ms}"),
+       "run i.yaml -q -o i.h5",
+       {"i.yaml:10:", "load.ground_motion.duration: expected the impulse's duration of at least 20 time steps"}},
+      {"record step of 1e-6 s", "r.yaml",
+       soft_block("{apply: support, kind: record, format: single, file: ten.txt, unit: g, dt: 1e-6 s}"),
+       "run r.yaml -q -o r.h5",
+       {"r.yaml:10:", "load.ground_motion.dt: expected twice the record's step (1e-06 s, its shortest period) of at least 20"},
+       2, 2},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
+  // At 1 ms (about 50 steps of the block's Δt) the same impulse runs.
+  std::ofstream(dir / "ok.yaml") << replaced(soft_block("{apply: body, kind: impulse, amplitude: 1 g, duration: 1 ms}"),
+                                             "duration: 2 ms", "duration: 2 ms");
+  const Cli ok = run_mdem(dir, "run ok.yaml -q -o ok.h5");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// An unknown `column:` header name is the YAML key's error: located at the scenario's key.
+TEST(CheckedNumbers, AnUnknownColumnNameIsLocatedAtTheScenarioKey) {
+  const mdem::test::ScratchDir dir;
+  std::ofstream(dir / "three.csv") << "time, NS, EW, UD\n0, 0, 0, 0\n0.01, 0.1, 0.2, 0.3\n0.02, 0.2, 0.4, 0.6\n";
+  const std::string s = replaced(block(), "  platen: {velocity: 0.5 m/s}\n",
+                                 "  platen: {velocity: 0.5 m/s}\n  ground_motion: {apply: body, kind: record, file: three.csv, "
+                                 "unit: m/s2, column: XY}\n");
+  expect_refusal(dir, {"column XY", "c.yaml", s, "run c.yaml -q -o c.h5",
+                       {"c.yaml:27:", "load.ground_motion.column: expected one of the header's names (time, NS, EW, UD), "
+                                      "got \"XY\" (three.csv line 1)"}});
+}
+
+// Calibrate reads its whole mix (every key, to the last line), its outputs and its lock before the
+// first virtual test: a bad value on the mix's last line exits 2 and leaves no journal, no
+// partial material, no curves and no lock behind.
+TEST(CheckedNumbers, CalibrateRefusesABadLastLineBeforeAnyVirtualTest) {
+  const mdem::test::ScratchDir dir;
+  const std::vector<Case> cases = {
+      {"model.dashpot_ratio 5 on the last line", "z.mix.yaml", kTinyMix + "model: {dashpot_ratio: 5}\n",
+       "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:10:24: model.dashpot_ratio: expected a non-negative number up to 0.7"}},
+      {"priority misspelt on the last line", "z.mix.yaml", kTinyMix + "priority: tensil\n",
+       "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:10:11: priority: expected one of both, compressive, tensile"}},
+      {"a seed too large on the last line", "z.mix.yaml", replaced(kTinyMix, "seeds: [1]", "seeds: [1, 1e3]"),
+       "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:9:12: seeds[1]: expected a whole number"}},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
+}
+
+// `mdem report` and `mdem sweep` check their inputs and outputs as run and calibrate do: a
+// device, a FIFO or a folder where a file goes is refused at once with one line, exit 2.
+TEST(OutputPaths, ReportAndSweepRefuseDevicesAndFifosAsInputOrOutput) {
+  const mdem::test::ScratchDir dir;
+  ASSERT_EQ(::mkfifo((dir / "pipe.h5").c_str(), 0644), 0);
+  ASSERT_EQ(::mkfifo((dir / "pipe.yaml").c_str(), 0644), 0);
+  fs::create_directories(dir / "folder.h5");
+  std::ofstream(dir / "s.yaml") << soft_block("{apply: support, kind: record, file: " +
+                                               (kSource / "records/data/ElCentro1940_IELC180.AT2").string() + "}");
+  std::ofstream(dir / "w.yaml") << "scenario: s.yaml\nrecords: [" << (kSource / "records/data/ElCentro1940_IELC180.AT2").string()
+                                << "]\nintensity: {measure: PGA, levels: [0.1 g]}\n";
+  std::ofstream(dir / "lv.yaml") << "scenario: s.yaml\nrecords: [" << (kSource / "records/data/ElCentro1940_IELC180.AT2").string()
+                                 << "]\nintensity: {measure: PGA, levels: [50 g]}\n";
+  const std::vector<Case> cases = {
+      {"report of /dev/zero", "", "", "report /dev/zero -o rep --no-pdf --no-animation", {"/dev/zero: is a character device"}},
+      {"report of a FIFO", "", "", "report pipe.h5 -o rep --no-pdf --no-animation", {"pipe.h5: is a FIFO"}},
+      {"report of two, one a folder", "", "", "report folder.h5 folder.h5 -o rep --no-pdf --no-animation",
+       {"folder.h5: is a folder, not a file"}},
+      {"run of a FIFO scenario", "", "", "run pipe.yaml -q -o x.h5", {"pipe.yaml: is a device, FIFO or socket"}},
+      {"sweep of a FIFO sweep file", "", "", "sweep pipe.yaml -o out", {"pipe.yaml: is a device, FIFO or socket"}},
+      {"sweep into /dev/null", "", "", "sweep w.yaml -o /dev/null", {"-o /dev/null: not a folder"}},
+      {"sweep into a FIFO", "", "", "sweep w.yaml -o pipe.h5", {"pipe.h5: not a folder"}},
+      {"sweep level 50 g", "", "", "sweep lv.yaml -o out", {"lv.yaml:3:", "intensity.levels[0]: expected a positive acceleration up to 10 g"}},
+  };
+  for (const Case& c : cases) expect_refusal(dir, c);
 }

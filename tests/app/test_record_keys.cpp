@@ -107,9 +107,15 @@ TEST(RecordKeys, ColumnChoosesTheComponent) {
   EXPECT_NE(e.find("`column`"), std::string::npos) << e;
   e = error_of(scenario("file: " + file + ", unit: m/s2, column: 1"));
   EXPECT_NE(e.find("s.yaml:8:"), std::string::npos) << e;
-  EXPECT_NE(e.find("load.ground_motion.column: expected a column number from 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("load.ground_motion.column: expected a whole number from 2 to 1000, got \"1\""), std::string::npos) << e;
+  // A header name the file does not have: at the YAML key (the scenario's line and column),
+  // naming the file's columns and its header line.
   e = error_of(scenario("file: " + file + ", unit: m/s2, column: XY"));
-  EXPECT_NE(e.find("three.csv:1: column: expected one of the header's names (time, NS, EW, UD)"), std::string::npos) << e;
+  EXPECT_NE(e.find("s.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("load.ground_motion.column: expected one of the header's names (time, NS, EW, UD), got \"XY\" "
+                   "(three.csv line 1)"),
+            std::string::npos)
+      << e;
 }
 
 // resample: the refusal of an uneven file names the key that lets the user go on.
@@ -166,10 +172,10 @@ TEST(RecordKeys, EarlyStartAndTooShortRecordsAreLocated) {
   EXPECT_NE(e.find("one_row.csv:1: expected at least 2 data rows"), std::string::npos) << e;
 }
 
-// scale: a factor that overflows the motion is refused at the key (the watchdog would blame Δt).
+// scale: a factor beyond any record's is refused at the key (the watchdog would blame Δt).
 TEST(RecordKeys, ScaleThatOverflowsIsRefused) {
   const std::string e = error_of(scenario("file: " + kElCentro + ", scale: 1e308"));
-  EXPECT_NE(e.find("load.ground_motion.scale: expected a factor that keeps the motion finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("load.ground_motion.scale: expected a number from -1000 to 1000, got \"1e308\""), std::string::npos) << e;
 }
 
 // What was read, and what is applied, in one fact: NPTS, DT, duration and PGA of the file

@@ -63,19 +63,24 @@ TEST(YamlReader, PathsAndMarksOfNestedValues) {
   EXPECT_EQ(root.column(), 1);
 }
 
+// Each end open or closed, as the key's Range says (app/input_ranges.hpp).
 TEST(YamlReader, RangeErrorIsOneLocatedLine) {
   const Node root = scenario();
-  EXPECT_EQ(error_of([&] { root["load"]["ground_motion"]["scale"].positive(); }),
-            "runs/scenario.yaml:5:37: load.ground_motion.scale: expected a positive number, got \"-1\"");
-  EXPECT_EQ(error_of([&] { root["load"]["ground_motion"]["scale"].non_negative(); }),
-            "runs/scenario.yaml:5:37: load.ground_motion.scale: expected a non-negative number, got \"-1\"");
-  EXPECT_EQ(error_of([&] { root["materials"]["rebar"].range(-1, 0.5, true, true); }),
+  const Node scale = root["load"]["ground_motion"]["scale"], rebar = root["materials"]["rebar"];
+  EXPECT_EQ(error_of([&] { scale.number(mdem::app::Range{0, 10, true, false}); }),
+            "runs/scenario.yaml:5:37: load.ground_motion.scale: expected a positive number up to 10, got \"-1\"");
+  EXPECT_EQ(error_of([&] { scale.number(mdem::app::Range{0, 10, false, true}); }),
+            "runs/scenario.yaml:5:37: load.ground_motion.scale: expected a non-negative number below 10, got \"-1\"");
+  EXPECT_EQ(error_of([&] { rebar.number(mdem::app::Range{-1, 0.5, true, true}); }),
             "runs/scenario.yaml:14:10: materials.rebar: expected a number in (-1, 0.5), got \"3\"");
-  EXPECT_EQ(error_of([&] { root["materials"]["rebar"].range(0, 1, false, false); }),
-            "runs/scenario.yaml:14:10: materials.rebar: expected a number in [0, 1], got \"3\"");
-  EXPECT_EQ(root["materials"]["rebar"].range(0, 3, true, false), 3);
-  EXPECT_EQ(error_of([&] { root["materials"]["rebar"].range(0, 3, true, true); }),
-            "runs/scenario.yaml:14:10: materials.rebar: expected a number in (0, 3), got \"3\"");
+  EXPECT_EQ(error_of([&] { rebar.number(mdem::app::Range{-1, 1}); }),
+            "runs/scenario.yaml:14:10: materials.rebar: expected a number from -1 to 1, got \"3\"");
+  EXPECT_EQ(rebar.number(mdem::app::Range{0, 3, true, false}), 3);
+  EXPECT_EQ(error_of([&] { rebar.number(mdem::app::Range{0, 3, true, true}); }),
+            "runs/scenario.yaml:14:10: materials.rebar: expected a positive number below 3, got \"3\"");
+  EXPECT_EQ(error_of([&] { rebar.integer(4, 10); }),
+            "runs/scenario.yaml:14:10: materials.rebar: expected a whole number from 4 to 10, got \"3\"");
+  EXPECT_EQ(rebar.integer(3, 3), 3);
 }
 
 TEST(YamlReader, MissingKeyIsReportedAtTheParent) {
@@ -118,18 +123,20 @@ TEST(YamlReader, QuantityErrorsAreLocated) {
             "runs/scenario.yaml:7:5: load.sine: expected a length, got a map");
 }
 
-TEST(YamlReader, PositiveQuantities) {
-  const Node root = Node::load_string("a: -5 mm\nb: 0 s\nc: 2 kN\nd: -1 %\n", "q.yaml");
-  EXPECT_EQ(error_of([&] { root["a"].quantity_positive(Dimension::length); }),
-            "q.yaml:1:4: a: expected a positive length, got \"-5 mm\"");
-  EXPECT_EQ(error_of([&] { root["b"].quantity_positive(Dimension::time); }),
-            "q.yaml:2:4: b: expected a positive time, got \"0 s\"");
-  EXPECT_EQ(root["b"].quantity_non_negative(Dimension::time), 0);
-  EXPECT_EQ(error_of([&] { root["a"].quantity_non_negative(Dimension::length); }),
-            "q.yaml:1:4: a: expected a non-negative length, got \"-5 mm\"");
-  EXPECT_EQ(root["c"].quantity_positive(Dimension::force), 2000);
-  EXPECT_EQ(error_of([&] { root["d"].quantity_positive(Dimension::dimensionless); }),
-            "q.yaml:4:4: d: expected a positive number, got \"-1 %\"");
+// The message writes the range in the key's unit (SI value / scale).
+TEST(YamlReader, QuantitiesInRange) {
+  const Node root = Node::load_string("a: -5 mm\nb: 0 s\nc: 2 kN\nd: -1 %\ne: 20 m\n", "q.yaml");
+  const mdem::app::Range mm{1e-3, 10.0, false, false, "mm", 1e-3};
+  EXPECT_EQ(error_of([&] { root["a"].quantity(Dimension::length, mm); }),
+            "q.yaml:1:4: a: expected a length from 1 to 10000 mm, got \"-5 mm\"");
+  EXPECT_EQ(error_of([&] { root["e"].quantity(Dimension::length, mm); }),
+            "q.yaml:5:4: e: expected a length from 1 to 10000 mm, got \"20 m\"");
+  EXPECT_EQ(error_of([&] { root["b"].quantity(Dimension::time, {0.0, 1e6, true, false, "s", 1.0}); }),
+            "q.yaml:2:4: b: expected a positive time up to 1e+06 s, got \"0 s\"");
+  EXPECT_EQ(root["b"].quantity(Dimension::time, {0.0, 1e6, false, false, "s", 1.0}), 0);
+  EXPECT_EQ(root["c"].quantity(Dimension::force, {0.0, 1e10, false, false, "N", 1.0}), 2000);
+  EXPECT_EQ(error_of([&] { root["d"].quantity(Dimension::dimensionless, {0.0, 1.0, true, false}); }),
+            "q.yaml:4:4: d: expected a positive number up to 1, got \"-1 %\"");
 }
 
 TEST(YamlReader, SequencesAreIndexedInPaths) {
