@@ -665,7 +665,7 @@ TEST(CheckedNumbers, CalibrateRefusesABadLastLineBeforeAnyVirtualTest) {
        "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:10:24: model.dashpot_ratio: expected a non-negative number up to 0.7"}},
       {"priority misspelt on the last line", "z.mix.yaml", kTinyMix + "priority: tensil\n",
        "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:10:11: priority: expected one of both, compressive, tensile"}},
-      {"a seed too large on the last line", "z.mix.yaml", replaced(kTinyMix, "seeds: [1]", "seeds: [1, 1e3]"),
+      {"a seed written 1e3 on the last line", "z.mix.yaml", replaced(kTinyMix, "seeds: [1]", "seeds: [1, 1e3]"),
        "calibrate z.mix.yaml -o z.material.yaml", {"z.mix.yaml:9:12: seeds[1]: expected a whole number"}},
   };
   for (const Case& c : cases) expect_refusal(dir, c);
