@@ -233,7 +233,7 @@ TEST(Sweep, BadSweepFileIsALocatedError) {
       {"scenario: block.yaml\nrecords: [" + kData + "LOMAP-A02043.at2]\nintensity: {measure: PGV, levels: [0.1 g]}\n",
        "sweep.yaml:3:22: intensity.measure: expected one of PGA, Sa, got \"PGV\""},
       {"scenario: block.yaml\nrecords: [" + kData + "LOMAP-A02043.at2]\nintensity: {measure: PGA, levels: [0.1 g, -2 g]}\n",
-       "sweep.yaml:3:43: intensity.levels[1]: expected a positive acceleration, got \"-2 g\""},
+       "sweep.yaml:3:43: intensity.levels[1]: expected a positive acceleration up to 10 g, got \"-2 g\""},
       {"scenario: block.yaml\nrecords: [" + kData + "LOMAP-A02043.at2]\nintensity: {measure: Sa, levels: [0.1 g]}\n",
        "sweep.yaml:3:12: intensity: missing required key `period`"},
       {"scenario: block.yaml\nrecords: [nowhere.at2]\nintensity: {measure: PGA, levels: [0.1 g]}\n",
