@@ -115,13 +115,30 @@ void File::open(const std::string& path, Mode mode) {
   if (id_ >= 0) close();
   init();
   path_ = path;
-  if (mode == Mode::create) {
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  // 1.10 as the upper bound too: the files stay readable by HDF5 1.10 whatever library writes them.
+  if (mode == Mode::create_swmr) H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110);
+  if (mode == Mode::write_unlocked) H5Pset_file_locking(fapl, false, true);
+  if (mode == Mode::create || mode == Mode::create_swmr) {
+    // The root group is made with the file: in the 1.10 format its header would keep times too.
+    const hid_t fcpl = untimed(H5P_FILE_CREATE);
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
+    H5Pclose(fcpl);
+    H5Pclose(fapl);
     if (id_ < 0) throw Error("cannot create " + path + " (is the folder writable, or the file open in another program?)");
   } else {
-    id_ = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+    id_ = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, fapl);
+    H5Pclose(fapl);
     if (id_ < 0) throw Error("cannot open " + path + " as HDF5 (damaged, truncated or in use?)");
   }
+}
+
+bool File::start_swmr_write() {
+  H5F_info2_t info{};
+  check(H5Fget_info2(id_, &info), "read the format of " + path_);
+  if (info.super.version < 3) return false;  // SWMR needs superblock 3 (create_swmr)
+  check(H5Fstart_swmr_write(id_), "start SWMR writing " + path_);
+  return true;
 }
 
 void File::close() {

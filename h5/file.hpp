@@ -48,7 +48,14 @@ void skip_library_teardown_at_exit();
 
 class File {
  public:
-  enum class Mode { create, read, write };  // create truncates; write opens an existing file
+  // create truncates; write opens an existing file.
+  // create_swmr: a new file in the HDF5 1.10 format (superblock 3 and the chunk indexes that
+  //   single-writer/multiple-reader access needs, start_swmr_write()); HDF5 1.8 cannot read it.
+  // write_unlocked: write, without HDF5's file lock. A reader following a file in SWMR mode (h5py
+  //   swmr=True) holds a shared lock on it, which would refuse the writer reopening the file after
+  //   it closed it (run.h5 after a checkpoint); in the 1.10 format the superblock's write flags
+  //   still keep out other writers and readers that do not read in SWMR mode.
+  enum class Mode { create, create_swmr, read, write, write_unlocked };
   File() = default;
   explicit File(const std::string& path, Mode mode = Mode::create);  // throws Error
   ~File();
@@ -61,6 +68,11 @@ class File {
   // Both throw when HDF5 cannot write its buffers (disk full, I/O error).
   void flush();
   void close();
+  // Single writer, multiple readers (SWMR): from now until close() readers that open the file with
+  // H5F_ACC_SWMR_READ (h5py: swmr=True) see what each flush() wrote, while this file only appends to
+  // its existing datasets: no new object or attribute, no attribute written, until close().
+  // False, and nothing changes, when the file's format cannot (a file not made by create_swmr).
+  bool start_swmr_write();
 
   void group(const std::string& path);
   void attr(const std::string& object, const std::string& name, const std::string& value);

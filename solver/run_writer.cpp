@@ -2,6 +2,7 @@
 #include "solver/run_writer.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 #ifdef __linux__
@@ -28,6 +29,10 @@ namespace mdem::solver {
 namespace {
 
 constexpr std::size_t kSeriesBuffer = 256;  // rows kept in memory between HDF5 appends
+// Rows of a chunk of /frames/contact_*, which are appended a whole chunk at a time: flushing each
+// frame (for readers following the run) would otherwise rewrite their deflated, growing last chunk
+// anew every frame, each time in new space that the file never gets back.
+constexpr hsize_t kContactChunk = 65536;
 
 // SOURCE_DATE_EPOCH set: the file is to be reproducible, so it keeps no wall time either
 // (/meta step_loop_seconds is 0; run.log still says how long the step loop took).
@@ -277,8 +282,17 @@ struct RunWriter::Impl {
   std::vector<int64_t> rows_ct, rows_cs, rows_div_t, rows_div_s;
   std::size_t cracks_written = 0;
   std::vector<double> scratch_d;
-  std::vector<int32_t> scratch_i, scratch_j;
+  // Contacts of the frames written, not yet appended to /frames/contact_* (flush_contacts).
+  std::vector<int32_t> contact_i, contact_j;
+  std::vector<double> contact_f;
   std::vector<std::string> warnings;
+  // Live: NAME.partial is in SWMR mode (docs/output.md, "Looking at a running run"): the datasets
+  // only grow, each frame is flushed, and readers opening it with SWMR see the run so far. It goes
+  // live at the first append after the file was (re)opened, and ends live before anything that adds
+  // objects or attributes (meta, materials, checkpoint_in_place, finish).
+  bool live = false;
+  bool live_over = false;  // ended for good (the end of the run), or the format cannot (an old checkpoint)
+  int partial_lock = -1;   // a shared flock on NAME.partial while HDF5 holds none (live or reopened unlocked)
 
   h5::Appendable& set(std::size_t k) { return sets[k]; }
   std::vector<std::string> set_paths() const {
@@ -298,15 +312,60 @@ struct RunWriter::Impl {
   void close_sets() {
     for (auto& s : sets) s.close();
   }
+  // H5Fstart_swmr_write releases HDF5's exclusive lock on NAME.partial, and the file is reopened
+  // without one after a checkpoint; this lock takes its place so that solver::check_output (and
+  // any other flock) still sees the file busy. Shared: SWMR readers hold shared locks too.
+  void hold_partial_lock() {
+    if (partial_lock >= 0) return;
+    partial_lock = ::open(partial_path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (partial_lock >= 0 && ::flock(partial_lock, LOCK_SH | LOCK_NB) != 0) {  // best effort
+      ::close(partial_lock);
+      partial_lock = -1;
+    }
+  }
+  void release_partial_lock() {
+    if (partial_lock >= 0) ::close(partial_lock);
+    partial_lock = -1;
+  }
+  void go_live() {
+    if (live || live_over) return;
+    live = file.start_swmr_write();
+    if (live) hold_partial_lock();
+    else live_over = true;
+  }
+  // Closing ends SWMR; the file is reopened without HDF5's lock, which the shared locks of readers
+  // still following it would refuse.
+  void end_live() {
+    if (!live) return;
+    close_sets();
+    file.close();
+    file.open(partial_path, h5::File::Mode::write_unlocked);
+    open_sets();
+    live = false;
+    live_over = true;
+  }
   void flush_series();
   void write_cracks(const Simulation& sim);
+  // Appends the pending contacts up to the last chunk boundary they reach, or `all` of them.
+  void flush_contacts(bool all) {
+    const hsize_t rows = set(f_ci).rows(), pending = contact_i.size();
+    const hsize_t boundary = (rows + pending) / kContactChunk * kContactChunk;
+    const hsize_t n = all ? pending : boundary > rows ? boundary - rows : 0;
+    if (n == 0) return;
+    set(f_ci).append(contact_i.data(), n);
+    set(f_cj).append(contact_j.data(), n);
+    set(f_cf).append(contact_f.data(), n);
+    contact_i.erase(contact_i.begin(), contact_i.begin() + static_cast<std::ptrdiff_t>(n));
+    contact_j.erase(contact_j.begin(), contact_j.begin() + static_cast<std::ptrdiff_t>(n));
+    contact_f.erase(contact_f.begin(), contact_f.begin() + static_cast<std::ptrdiff_t>(n));
+  }
 };
 
 RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::string& scenario_path, const std::vector<std::string>& facts,
                      const std::vector<std::string>& warnings)
     : impl_(std::make_unique<Impl>(path)) {
   Impl& w = *impl_;
-  w.file.open(w.partial_path, h5::File::Mode::create);
+  w.file.open(w.partial_path, h5::File::Mode::create_swmr);
   h5::File& f = w.file;
   const Discs& d = sim.discs();
   const Bonds& b = sim.bonds();
@@ -414,9 +473,9 @@ RunWriter::RunWriter(const std::string& path, const Simulation& sim, const std::
   S[f_state] = Appendable::create<uint8_t>(f, kSetPaths[f_state], {w.m}, 1, true);
   S[f_bond_force] = Appendable::create<double>(f, kSetPaths[f_bond_force], {w.m}, 1, true);
   S[f_contact_offset] = Appendable::create<int64_t>(f, kSetPaths[f_contact_offset], {}, 64, false);
-  S[f_ci] = Appendable::create<int32_t>(f, kSetPaths[f_ci], {}, 65536, true);
-  S[f_cj] = Appendable::create<int32_t>(f, kSetPaths[f_cj], {}, 65536, true);
-  S[f_cf] = Appendable::create<double>(f, kSetPaths[f_cf], {}, 65536, true);
+  S[f_ci] = Appendable::create<int32_t>(f, kSetPaths[f_ci], {}, kContactChunk, true);
+  S[f_cj] = Appendable::create<int32_t>(f, kSetPaths[f_cj], {}, kContactChunk, true);
+  S[f_cf] = Appendable::create<double>(f, kSetPaths[f_cf], {}, kContactChunk, true);
   S[s_ct] = Appendable::create<int64_t>(f, kSetPaths[s_ct], {}, 1024, false);
   S[s_cs] = Appendable::create<int64_t>(f, kSetPaths[s_cs], {}, 1024, false);
   S[s_div_t] = Appendable::create<int64_t>(f, kSetPaths[s_div_t], {w.divisions}, 1024, false);
@@ -479,7 +538,7 @@ RunWriter::RunWriter(const std::string& path, Simulation& sim, const std::string
   f.flush();
 }
 
-RunWriter::~RunWriter() = default;
+RunWriter::~RunWriter() { impl_->release_partial_lock(); }
 
 const std::string& RunWriter::path() const { return impl_->final_path; }
 int64_t RunWriter::last_frame_step() const { return impl_->last_frame_step; }
@@ -490,6 +549,7 @@ void RunWriter::write_frame(const Simulation& sim) {
   const Bonds& b = sim.bonds();
   const Contacts& c = sim.contacts();
   const double t = sim.time();
+  w.go_live();
   w.set(f_time).append(&t, 1);
   w.scratch_d.resize(2 * w.n);
   for (std::size_t k = 0; k < w.n; ++k) { w.scratch_d[2 * k] = d.kin[k].x; w.scratch_d[2 * k + 1] = d.kin[k].z; }
@@ -501,23 +561,20 @@ void RunWriter::write_frame(const Simulation& sim) {
   sim.bond_normal_forces(w.scratch_d);
   for (double& f : w.scratch_d) f = -f;  // compression positive
   w.set(f_bond_force).append(w.scratch_d.data(), 1);
-  w.scratch_i.clear(); w.scratch_j.clear();
-  std::vector<double>& cf = w.scratch_d;
-  cf.clear();
+  const std::size_t before = w.contact_i.size();
   c.for_each([&](int32_t q, int32_t i, int32_t j) {
     if (!overlapping(d.kin[static_cast<std::size_t>(i)], d.kin[static_cast<std::size_t>(j)])) return;
-    w.scratch_i.push_back(i);
-    w.scratch_j.push_back(j);
-    cf.push_back(sim.contact_normal_force(static_cast<std::size_t>(q), i));
+    w.contact_i.push_back(i);
+    w.contact_j.push_back(j);
+    w.contact_f.push_back(sim.contact_normal_force(static_cast<std::size_t>(q), i));
   });
-  w.set(f_ci).append(w.scratch_i.data(), w.scratch_i.size());
-  w.set(f_cj).append(w.scratch_j.data(), w.scratch_j.size());
-  w.set(f_cf).append(cf.data(), cf.size());
-  w.contacts_written += static_cast<int64_t>(w.scratch_i.size());
+  w.contacts_written += static_cast<int64_t>(w.contact_i.size() - before);
+  w.flush_contacts(false);
   w.set(f_contact_offset).append(&w.contacts_written, 1);
   w.last_frame_step = sim.steps();
   w.write_cracks(sim);
   w.flush_series();
+  if (w.live) w.file.flush();  // what readers see: the run up to this frame
 }
 
 void RunWriter::write_series(const Simulation& sim, const Observables& o) {
@@ -533,7 +590,11 @@ void RunWriter::write_series(const Simulation& sim, const Observables& o) {
     w.rows_div_t.push_back(dc[0]);
     w.rows_div_s.push_back(dc[1]);
   }
-  if (w.rows_ct.size() >= kSeriesBuffer) w.flush_series();
+  if (w.rows_ct.size() >= kSeriesBuffer) {
+    w.go_live();
+    w.flush_series();
+    if (w.live) w.file.flush();
+  }
 }
 
 void RunWriter::Impl::flush_series() {
@@ -575,15 +636,17 @@ void RunWriter::checkpoint(const Simulation& sim, const LoopState& loop) {
   Impl& w = *impl_;
   w.write_cracks(sim);
   w.flush_series();
+  w.flush_contacts(true);
   const std::vector<int64_t> rows = w.set_rows();
-  w.file.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
   w.close_sets();
-  w.file.close();  // now NAME.partial is whole and consistent on disk
+  w.file.close();  // now NAME.partial is whole and consistent on disk (and out of SWMR mode)
+  w.live = false;
   const std::string tmp = w.checkpoint_path + ".tmp";
   try {
     copy_file(w.partial_path, tmp, false);
     {
       h5::File c(tmp, h5::File::Mode::write);
+      c.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
       save_checkpoint(c, sim, loop, w.set_paths(), rows);
       c.attr("/meta", "status", std::string("checkpoint"));
       c.close();
@@ -594,7 +657,10 @@ void RunWriter::checkpoint(const Simulation& sim, const LoopState& loop) {
     std::remove(tmp.c_str());
     throw;
   }
-  w.file.open(w.partial_path, h5::File::Mode::write);
+  // Unlocked: readers following the run hold shared locks. Live again at the next append.
+  w.file.open(w.partial_path, h5::File::Mode::write_unlocked);
+  w.hold_partial_lock();
+  w.file.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
   w.open_sets();
 }
 
@@ -602,6 +668,8 @@ void RunWriter::checkpoint_in_place(const Simulation& sim, const LoopState& loop
   Impl& w = *impl_;
   w.write_cracks(sim);
   w.flush_series();
+  w.flush_contacts(true);
+  w.end_live();
   save_checkpoint(w.file, sim, loop, w.set_paths(), w.set_rows());
 }
 
@@ -609,6 +677,8 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   Impl& w = *impl_;
   w.write_cracks(sim);
   w.flush_series();
+  w.flush_contacts(true);
+  w.end_live();
   h5::File& f = w.file;
   f.attr("/meta", "steps", static_cast<int64_t>(sim.steps()));
   f.attr("/meta", "status", status);
@@ -623,6 +693,7 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   f.close();
   sync_file(w.partial_path);
   durable_rename(w.partial_path, w.final_path);
+  w.release_partial_lock();
   std::remove(w.checkpoint_path.c_str());
   std::filesystem::path xdmf = w.final_path;
   xdmf.replace_extension(".xdmf");
@@ -634,6 +705,7 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
 }
 
 void RunWriter::materials(const std::vector<std::string>& names, const std::vector<std::string>& properties) {
+  impl_->end_live();
   h5::File& f = impl_->file;
   for (const auto& [path, v] : {std::pair{"/divisions/material", &names}, std::pair{"/divisions/properties", &properties}}) {
     if (v->empty()) continue;
@@ -642,7 +714,10 @@ void RunWriter::materials(const std::vector<std::string>& names, const std::vect
   }
 }
 
-void RunWriter::meta(const std::string& key, const std::string& value) { impl_->file.attr("/meta", key, value); }
+void RunWriter::meta(const std::string& key, const std::string& value) {
+  impl_->end_live();
+  impl_->file.attr("/meta", key, value);
+}
 
 const std::vector<std::string>& RunWriter::warnings() const { return impl_->warnings; }
 
@@ -653,6 +728,8 @@ void RunWriter::abandon() noexcept {
   }
   w.sets.clear();
   try { w.file.close(); } catch (...) {}
+  w.live = false;
+  w.release_partial_lock();
   std::remove((w.checkpoint_path + ".tmp").c_str());
 }
 

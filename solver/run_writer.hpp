@@ -2,6 +2,8 @@
 // The file is written as NAME.partial and renamed when finish() is called, so a half-written
 // file is never passed off as whole. Checkpoints (docs/robustness.md) go to NAME.checkpoint:
 // a copy of NAME.partial as it was at that step, closed and consistent, plus /checkpoint.
+// From the first frame to the end NAME.partial is in HDF5's SWMR mode, flushed every frame, so
+// that h5py (swmr=True) can follow a running run (docs/output.md, "Looking at a running run").
 #pragma once
 #include <memory>
 #include <string>
@@ -34,6 +36,8 @@ class RunWriter {
   // /checkpoint, synced to disk and renamed to NAME.checkpoint; then NAME.partial is reopened.
   void checkpoint(const Simulation& sim, const LoopState& loop);
   // Adds /checkpoint to NAME.partial itself, so that the finished file is resumable (after a stop).
+  // This, finish(), materials() and meta() add objects or attributes: they end the SWMR phase (the
+  // file is closed and reopened), and readers see nothing more until the run ends.
   void checkpoint_in_place(const Simulation& sim, const LoopState& loop);
   // Meta attributes, flush, close, rename NAME.partial → NAME, write the XDMF file, and remove
   // NAME.checkpoint (NAME is now at least as far on).
