@@ -118,3 +118,38 @@ TEST(RunFile, SameResultForOneAndTwoThreads) {
   EXPECT_GT(compared, 30);
   EXPECT_GT(fixtures::read_dataset(one, "/cracks/time").dims.at(0), 0u);
 }
+
+// run.h5 is in the HDF5 1.10 format that SWMR needs (docs/output.md, "Looking at a running run"),
+// and a file in the old format (a checkpoint of an earlier mdem, resumed) is written on without
+// SWMR rather than refused.
+TEST(RunFile, InTheFormatSwmrNeedsAndOlderFilesStillWrite) {
+  const std::string run = run_to("mdem_swmr_format.h5", 1);
+  auto superblock = [](const std::string& path) {
+    const h5::File f(path, h5::File::Mode::read);
+    H5F_info2_t info{};
+    EXPECT_GE(H5Fget_info2(f.id(), &info), 0);
+    return info.super.version;
+  };
+  EXPECT_EQ(superblock(run), 3u);
+  const auto dir = std::filesystem::temp_directory_path();
+  for (const auto& [mode, swmr] : {std::pair{h5::File::Mode::create, false}, std::pair{h5::File::Mode::create_swmr, true}}) {
+    const std::string path = (dir / (swmr ? "mdem_swmr_new.h5" : "mdem_swmr_old.h5")).string();
+    {
+      h5::File f(path, mode);
+      auto rows = h5::Appendable::create<double>(f, "/x", {}, 16, false);
+      const double one[] = {1.0, 2.0};
+      rows.append(one, 1);
+      EXPECT_EQ(f.start_swmr_write(), swmr) << path;
+      rows.append(one + 1, 1);  // appends go on either way
+      f.flush();
+      rows.close();
+      f.close();
+    }
+    EXPECT_EQ(superblock(path), swmr ? 3u : 0u);
+    {
+      const h5::File f(path, h5::File::Mode::read);  // closed: an ordinary file again
+      EXPECT_EQ(f.read<double>("/x"), (std::vector<double>{1.0, 2.0})) << path;
+    }
+    std::filesystem::remove(path);
+  }
+}
