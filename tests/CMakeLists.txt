@@ -71,6 +71,8 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   Resume.KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval
   Resume.SigtermMidRunLeavesAResumableFile
   Resume.FullDiskStopsTheRunAndKeepsTheLastCheckpoint
+  # A run of ~90 000 steps followed by an h5py reader: 5.6 s in Release; not timed sanitized.
+  LiveRun.SwmrReaderSeesTheRunGrowAndTheFinishedFileHoldsWhatItSaw
   # `mdem sweep`: 9 child runs of 0.4 s each (1.4 s in Release with 2 jobs), and 18 of them, half
   # under mpirun -n 3 (5 s); each child is a whole sanitized `mdem run`. The smaller sweeps
   # (a killed child, a rerun, Sa levels, bad files) stay in.
