@@ -75,6 +75,9 @@ RunSummary summarize(const RunFile& run) {
     dd.particles += 1;
     dd.area += cell_area(run.radius()[i]);
   }
+  std::vector<std::size_t> support_discs(D, 0);
+  for (std::size_t i = 0; i < run.particle_count(); ++i)
+    if (run.support()[i] != 0) support_discs[static_cast<std::size_t>(run.particle_division()[i])] += 1;
   for (int32_t d : run.bond_division()) s.divisions[static_cast<std::size_t>(d)].bonds += 1;
 
   // A bond breaks once; should a writer repeat a row, the first one decides the cause.
@@ -93,7 +96,9 @@ RunSummary summarize(const RunFile& run) {
       s.cracks_shear += 1;
     }
   }
-  for (DivisionDamage& dd : s.divisions) {
+  for (std::size_t d = 0; d < D; ++d) {
+    DivisionDamage& dd = s.divisions[d];
+    dd.support = dd.bonds == 0 || (dd.particles > 0 && support_discs[d] == dd.particles);
     const double broken = static_cast<double>(dd.cracks_tension + dd.cracks_shear);
     dd.damage_index = dd.bonds ? broken / static_cast<double>(dd.bonds) : 0.0;
     dd.crack_density = dd.area > 0 ? broken / dd.area : 0.0;
@@ -117,6 +122,7 @@ RunSummary summarize(const RunFile& run) {
       double sum = 0;
       for (std::size_t k = u.size() - n_last; k < u.size(); ++k) sum += u[k];
       s.max_drift = peak / s.structure_height;
+      s.peak_top_displacement = peak;
       s.residual_drift = std::abs(sum / static_cast<double>(n_last)) / s.structure_height;
     }
   }

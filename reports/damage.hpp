@@ -22,6 +22,19 @@ struct DamageThresholds {
   std::array<double, 4> drift{0.001, 0.005, 0.01, 0.02};
 };
 inline constexpr DamageThresholds damage_thresholds{};
+// Where each bound of damage_thresholds comes from, said in the report beside the numbers.
+// The drift bounds 0.5 %, 1 % and 2 % are the transient drifts FEMA 356 (2000) Table C1-3
+// gives as typical of concrete walls at Immediate Occupancy, Life Safety and Collapse
+// Prevention (indicative values, not acceptance criteria; its concrete frames have 1/2/4 %,
+// which mdem does not switch to). The 0.1 % bound and every damage-index bound are mdem's own.
+struct ThresholdBasis {
+  std::array<const char*, 4> damage_index, drift;
+};
+inline constexpr ThresholdBasis damage_threshold_basis{
+    {"mdem's own bound", "mdem's own bound", "mdem's own bound", "mdem's own bound"},
+    {"mdem's own bound", "FEMA 356 Table C1-3, concrete walls, Immediate Occupancy (0.5 % transient drift)",
+     "FEMA 356 Table C1-3, concrete walls, Life Safety (1 % transient drift)",
+     "FEMA 356 Table C1-3, concrete walls, Collapse Prevention (2 % transient drift)"}};
 DamageState classify(double value, const std::array<double, 4>& upper_bounds);
 
 // Area a disc stands for in a triangular packing: its hexagonal cell (2r)²·√3/2 = πr²/0.9069.
@@ -35,6 +48,9 @@ struct DivisionDamage {
   double area = 0;           // m², Σ cell_area(r) over the division's discs
   double crack_density = 0;  // broken pore-springs per m² of area
   DamageState state = DamageState::none;  // from damage_index
+  // A support, not a member: no pore-springs, or every disc a support disc (the "ground").
+  // The report lists it apart from the members' table.
+  bool support = false;
 };
 
 // Extent of the free (non-support) discs at t=0, edges included [m].
@@ -57,6 +73,7 @@ struct RunSummary {
   double structure_height = 0, structure_width = 0;  // m, free discs at t=0
   std::optional<double> max_drift, residual_drift;   // absent without /series/top_displacement
   std::optional<double> peak_base_shear;             // N, absent without /series/base_shear
+  std::optional<double> peak_top_displacement;       // m, max |top_displacement|, absent without the series
   // A pushover (/series/actuator_force, actuator_displacement, /meta actuator_height): the envelope
   // in the push direction (the force at each new largest drift), its peak, the yield drift of the
   // equivalent elasto-plastic curve (Park 1988: the secant through 0.75·peak, extended to the

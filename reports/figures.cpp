@@ -127,7 +127,7 @@ void draw_velocity(cairo_t* cr, const RunFile& run, const FrameData& d, const Vi
   const std::size_t N = run.particle_count();
   const double vmax = s.speed_max > 0 ? s.speed_max : 1.0;
   for (std::size_t i = 0; i < N; ++i) {
-    const double speed = std::hypot(d.velocity[2 * i], d.velocity[2 * i + 1]);
+    const double speed = std::hypot(d.velocity[2 * i] - d.ground_vx, d.velocity[2 * i + 1] - d.ground_vz);
     disc(cr, v, d.position[2 * i], d.position[2 * i + 1], run.radius()[i]);
     set_colour(cr, run.support()[i] ? support_colour : speed_colour(speed / vmax));
     cairo_fill(cr);
@@ -141,7 +141,7 @@ void draw_velocity(cairo_t* cr, const RunFile& run, const FrameData& d, const Vi
   cairo_set_line_width(cr, 0.8);
   set_colour(cr, {0, 0, 0});
   for (std::size_t i = 0; i < N; i += stride) {
-    const double vx = d.velocity[2 * i], vz = d.velocity[2 * i + 1];
+    const double vx = d.velocity[2 * i] - d.ground_vx, vz = d.velocity[2 * i + 1] - d.ground_vz;
     const double speed = std::hypot(vx, vz);
     if (speed < 0.05 * vmax || s.speed_max <= 0) continue;
     const double L = len_max * speed / vmax;
@@ -158,6 +158,15 @@ void draw_velocity(cairo_t* cr, const RunFile& run, const FrameData& d, const Vi
   }
 }
 
+// Line width of the largest compressive force: 0.4 mean disc diameters, at least 1.5 px.
+double force_width_max(const RunFile& run, const View& v) {
+  double rmean = 0;
+  for (double r : run.radius()) rmean += r;
+  rmean /= std::max<std::size_t>(run.particle_count(), 1);
+  return std::max(0.8 * rmean * v.scale, 1.5);
+}
+double force_width(double f, double f_max, double w_max) { return std::max(w_max * f / f_max, 0.25); }
+
 // Compressive normal force per disc pair as a line between centres, width ∝ force.
 void draw_force(cairo_t* cr, const RunFile& run, const FrameData& d, const View& v, const PanelScales& s) {
   const std::size_t N = run.particle_count();
@@ -166,20 +175,94 @@ void draw_force(cairo_t* cr, const RunFile& run, const FrameData& d, const View&
   cairo_fill(cr);
   draw_supports(cr, run, d, v, {170, 170, 170});
   if (s.force_max <= 0) return;
-
-  double rmean = 0;
-  for (double r : run.radius()) rmean += r;
-  rmean /= std::max<std::size_t>(N, 1);
-  const double w_max = std::max(0.8 * rmean * v.scale, 1.5);  // widest line: 0.4 diameters
+  const double w_max = force_width_max(run, v);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   set_colour(cr, force_colour);
   for (const auto& [k, f] : pair_forces(run, d)) {
     if (f < 0.005 * s.force_max) continue;
     const auto i = static_cast<std::size_t>(k >> 32), j = static_cast<std::size_t>(k & 0xffffffffu);
-    cairo_set_line_width(cr, std::max(w_max * f / s.force_max, 0.25));
+    cairo_set_line_width(cr, force_width(f, s.force_max, w_max));
     cairo_move_to(cr, v.px(d.position[2 * i]), v.py(d.position[2 * i + 1]));
     cairo_line_to(cr, v.px(d.position[2 * j]), v.py(d.position[2 * j + 1]));
     cairo_stroke(cr);
+  }
+}
+
+void key_text(cairo_t* cr, double x, double y, const std::string& text, bool centred = false) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_move_to(cr, centred ? x - 0.5 * e.x_advance : x, y);
+  cairo_show_text(cr, text.c_str());
+}
+
+std::string tick_number(double v) {
+  char buf[32];
+  // Whole numbers up to 6 digits as they are (1110, not 1.11e+03); others with 3 significant digits.
+  if (std::abs(v) >= 1000 && std::abs(v) < 1e6) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// The key band below the drawing: a scale bar in metres on the left; on the right the velocity
+// panel's colour bar (0, half, |v − v_ground|max with the unit) or the force panel's line widths
+// for the largest force, its half and its quarter, in kN.
+void draw_key(cairo_t* cr, const RunFile& run, const FrameData& d, Panel p, const View& v, const PanelScales& s) {
+  const double y0 = v.height - v.footer;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+
+  const double left = 8, room = 0.32 * v.width - left;
+  const double length = scale_bar_length(room / v.scale);
+  if (length > 0) {
+    const double w = length * v.scale, yb = y0 + 24;
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, left, yb - 3, w, 6);
+    cairo_stroke(cr);
+    cairo_rectangle(cr, left, yb - 3, 0.5 * w, 6);
+    cairo_fill(cr);
+    key_text(cr, left, y0 + 13, "scale");
+    key_text(cr, left, yb + 16, "0", true);
+    key_text(cr, left + w, yb + 16, tick_number(length) + " m", true);
+  }
+
+  const double x0 = 0.4 * v.width, x1 = v.width - 28;
+  if (p == Panel::velocity && !d.velocity.empty()) {
+    key_text(cr, x0, y0 + 13, d.has_ground ? "|v \u2212 v_ground| [m/s]" : "|v| [m/s]");
+    const double yb = y0 + 18, h = 9;
+    const int steps = 64;
+    for (int k = 0; k < steps; ++k) {
+      set_colour(cr, speed_colour((k + 0.5) / steps));
+      cairo_rectangle(cr, x0 + (x1 - x0) * k / steps, yb, (x1 - x0) / steps + 0.5, h);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    for (double f : {0.0, 0.5, 1.0}) {
+      const double x = x0 + f * (x1 - x0);
+      cairo_move_to(cr, x, yb + h);
+      cairo_line_to(cr, x, yb + h + 3);
+      cairo_stroke(cr);
+      key_text(cr, x, yb + h + 15, tick_number(f * s.speed_max), true);
+    }
+  } else if (p == Panel::force && s.force_max > 0) {
+    key_text(cr, x0, y0 + 13, "line width: compressive force [kN]");
+    const double w_max = force_width_max(run, v), seg = 16;
+    double x = x0;  // samples one after the other, each followed by its label
+    for (int k = 0; k < 3; ++k) {
+      const double f = s.force_max / (1 << k);
+      const std::string label = tick_number(f / 1000);
+      set_colour(cr, force_colour);
+      cairo_set_line_width(cr, force_width(f, s.force_max, w_max));
+      cairo_move_to(cr, x, y0 + 27);
+      cairo_line_to(cr, x + seg, y0 + 27);
+      cairo_stroke(cr);
+      key_text(cr, x + seg + 4, y0 + 31, label);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, label.c_str(), &e);
+      x += seg + 4 + e.x_advance + 12;
+    }
   }
 }
 
@@ -243,11 +326,19 @@ View make_view(const RunFile& run, int max_px) {
   v.scale = max_px / std::max(x1 - x0, z1 - z0);
   v.x_min = x0;
   v.z_max = z1;
-  v.width = std::max(160, static_cast<int>(std::ceil((x1 - x0) * v.scale)));
-  v.height = v.header + static_cast<int>(std::ceil((z1 - z0) * v.scale));
+  v.width = std::max(view_min_width, static_cast<int>(std::ceil((x1 - x0) * v.scale)));
+  v.height = v.header + static_cast<int>(std::ceil((z1 - z0) * v.scale)) + v.footer;
   // Centre the drawing when the minimum width added room on the sides.
   v.x_min -= 0.5 * (v.width / v.scale - (x1 - x0));
   return v;
+}
+
+double scale_bar_length(double at_most) {
+  if (!(at_most > 0) || !std::isfinite(at_most)) return 0;
+  const double decade = std::pow(10.0, std::floor(std::log10(at_most)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= at_most * (1 + 1e-12)) return m * decade;
+  return decade;
 }
 
 FrameData load_frame(const RunFile& run, std::size_t f, bool with_forces) {
@@ -257,6 +348,18 @@ FrameData load_frame(const RunFile& run, std::size_t f, bool with_forces) {
   d.position = run.frame_position(f);
   d.bond_state = run.frame_bond_state(f);
   d.velocity = run.frame_velocity(f);
+  if (!d.velocity.empty()) {
+    // The ground supports move with the ground motion, so their mean velocity is the ground's.
+    const auto& names = run.support_names();
+    std::size_t n = 0;
+    double sx = 0, sz = 0;
+    for (std::size_t i = 0; i < run.particle_count(); ++i) {
+      const int32_t g = run.support()[i];
+      if (g <= 0 || static_cast<std::size_t>(g) > names.size() || names[static_cast<std::size_t>(g) - 1] != "ground") continue;
+      sx += d.velocity[2 * i], sz += d.velocity[2 * i + 1], n += 1;
+    }
+    if (n > 0) d.has_ground = true, d.ground_vx = sx / static_cast<double>(n), d.ground_vz = sz / static_cast<double>(n);
+  }
   if (with_forces) {
     d.bond_force = run.frame_bond_normal_force(f);
     d.contacts = run.frame_contacts(f);
@@ -267,7 +370,7 @@ FrameData load_frame(const RunFile& run, std::size_t f, bool with_forces) {
 void widen_scales(PanelScales& s, const RunFile& run, const FrameData& d) {
   for (std::size_t i = 0; i + 1 < d.velocity.size(); i += 2)
     if (std::isfinite(d.velocity[i]) && std::isfinite(d.velocity[i + 1]))
-      s.speed_max = std::max(s.speed_max, std::hypot(d.velocity[i], d.velocity[i + 1]));
+      s.speed_max = std::max(s.speed_max, std::hypot(d.velocity[i] - d.ground_vx, d.velocity[i + 1] - d.ground_vz));
   for (const auto& pf : pair_forces(run, d)) s.force_max = std::max(s.force_max, pf.second);
 }
 
@@ -277,7 +380,7 @@ void draw_panel(cairo_t* cr, const RunFile& run, const FrameData& d, Panel p, co
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_rectangle(cr, 0, 0, v.width, v.height);
   cairo_fill(cr);
-  cairo_rectangle(cr, 0, v.header, v.width, v.height - v.header);
+  cairo_rectangle(cr, 0, v.header, v.width, v.height - v.header - v.footer);
   cairo_clip(cr);
   std::string text = caption;
   switch (p) {
@@ -285,7 +388,8 @@ void draw_panel(cairo_t* cr, const RunFile& run, const FrameData& d, Panel p, co
     case Panel::springs: draw_springs(cr, run, d, v); break;
     case Panel::velocity:
       if (!d.velocity.empty()) draw_velocity(cr, run, d, v, scales);
-      text += (text.empty() ? "" : "  ") + std::string("|v|max ") + format_value(scales.speed_max, "m/s");
+      text += (text.empty() ? "" : "  ") + std::string(d.has_ground ? "|v \u2212 v_ground|max " : "|v|max ") +
+              format_value(scales.speed_max, "m/s");
       break;
     case Panel::force:
       draw_force(cr, run, d, v, scales);
@@ -293,6 +397,7 @@ void draw_panel(cairo_t* cr, const RunFile& run, const FrameData& d, Panel p, co
       break;
   }
   cairo_reset_clip(cr);
+  draw_key(cr, run, d, p, v, scales);
   if (!text.empty()) {
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, 12);

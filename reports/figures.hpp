@@ -30,22 +30,34 @@ const char* panel_name(Panel p);   // file stem: particles, springs, velocity, f
 const char* panel_title(Panel p);  // "particle distribution", ...
 
 // World (x, z) → image pixels. One view per run, fitted to all discs at t=0 plus a margin,
-// so that every stage of a run is drawn at the same place and scale.
+// so that every stage of a run is drawn at the same place and scale. Below the drawing a
+// key band holds the scale bar in metres and the panel's colour bar or line-width key.
+// Text is drawn at fixed pixel sizes (12 px caption, 11 px key), so the page shows the
+// images at their own size (wide ones wrap) instead of shrinking them.
 struct View {
   double x_min = 0, z_max = 0;  // m, world point at the drawing's top-left
   double scale = 1;             // px per m
   int width = 1, height = 1;    // px, whole image
   int header = 22;              // px, caption band above the drawing
+  int footer = 46;              // px, key band below the drawing
   double px(double x) const { return (x - x_min) * scale; }
   double py(double z) const { return header + (z_max - z) * scale; }
 };
+inline constexpr int view_min_width = 320;  // px: room for the scale bar and a colour bar side by side
 View make_view(const RunFile& run, int max_px = 640);
+
+// The scale bar's length: the largest 1, 2 or 5 × 10^k m not longer than `at_most` m.
+double scale_bar_length(double at_most);
 
 // What one frame needs for its panels.
 struct FrameData {
   std::size_t frame = 0;
   double time = 0;
   std::vector<double> position, velocity;  // [2N]; velocity empty when not written
+  // Mean velocity of the discs of support group "ground" in this frame (m/s): the panels show
+  // velocity relative to it. has_ground false (and 0) when the run has no "ground" supports.
+  bool has_ground = false;
+  double ground_vx = 0, ground_vz = 0;
   std::vector<uint8_t> bond_state;         // [M]
   std::vector<double> bond_force;          // [M] N, compression positive; may be empty
   FrameContacts contacts;
@@ -54,7 +66,7 @@ FrameData load_frame(const RunFile& run, std::size_t f, bool with_forces = true)
 
 // Colour and width scales shared by the panels of one run so that stages compare.
 struct PanelScales {
-  double speed_max = 0;  // m/s
+  double speed_max = 0;  // m/s, |v − v_ground|
   double force_max = 0;  // N
 };
 void widen_scales(PanelScales& s, const RunFile& run, const FrameData& d);

@@ -52,7 +52,8 @@ h3{font-size:1em;margin:.8em 0 .3em}
 table{border-collapse:collapse;margin:.3em 0} td,th{border:1px solid #ccc;padding:.2em .5em;vertical-align:top;text-align:left}
 th{background:#f3f3f3} td.n{text-align:right;font-variant-numeric:tabular-nums}
 table.runs{border:none;width:100%} table.runs>tbody>tr>td{border:none;padding:0 1em 0 0}
-table.stages td{text-align:center;border:none;padding:.1em} table.stages img{width:100%;max-width:320px}
+div.stagerow{display:flex;flex-wrap:wrap;gap:.4em;margin:.2em 0 .8em} div.stagerow figure{margin:0}
+div.stagerow img{max-width:100%;height:auto;display:block} div.stagerow figcaption{font-size:.85em;color:#444}
 .plots img{width:100%;max-width:720px;display:block;margin-bottom:.2em}
 pre{background:#f7f7f7;border:1px solid #ddd;padding:.5em;overflow:auto;max-height:30em;font-size:.85em}
 .warn{background:#fff3cd;border:1px solid #e0c36b;padding:.5em;margin:.5em 0}
@@ -114,6 +115,8 @@ std::string damage(const RunReport& r) {
   row("max drift", s.max_drift ? pct(*s.max_drift) : "&ndash;");
   row("residual drift", s.residual_drift ? pct(*s.residual_drift) : "&ndash;");
   row("peak base shear", s.peak_base_shear ? num(*s.peak_base_shear / 1000) + " kN" : "&ndash;");
+  row("peak top displacement (relative to the ground)",
+      s.peak_top_displacement ? num(*s.peak_top_displacement * 1000, "%.3g") + " mm" : "&ndash;");
   row("energy dissipated by cracking", s.fracture_work ? num(*s.fracture_work) + " J" : "&ndash;");
   if (s.pushover) {
     const auto& p = *s.pushover;
@@ -131,25 +134,47 @@ std::string damage(const RunReport& r) {
 
   o << "<h3>per member (division)</h3><table><tr><th>division</th><th>discs</th><th>pore-springs</th>"
        "<th>tension</th><th>shear</th><th>damage index</th><th>cracks /m&sup2;</th><th>state</th></tr>";
+  std::string supports;
   for (std::size_t d = 0; d < s.divisions.size(); ++d) {
     const DivisionDamage& dd = s.divisions[d];
+    if (dd.support) {
+      supports += (supports.empty() ? "" : ", ") + swatch(division_colour(d)) + esc(dd.name) + " (" +
+                  std::to_string(dd.particles) + " discs, " + std::to_string(dd.bonds) + " pore-springs)";
+      continue;
+    }
     o << "<tr><td>" << swatch(division_colour(d)) << esc(dd.name) << "</td><td class=\"n\">" << dd.particles
       << "</td><td class=\"n\">" << dd.bonds << "</td><td class=\"n\">" << dd.cracks_tension << "</td><td class=\"n\">"
       << dd.cracks_shear << "</td><td class=\"n\">" << pct(dd.damage_index) << "</td><td class=\"n\">"
       << num(dd.crack_density) << "</td>" << state_cell(dd.state) << "</tr>";
   }
   o << "</table>";
+  if (!supports.empty())
+    o << "<p class=\"note supports\">Supports, not members (left out of this table: no pore-springs, or every disc a "
+         "support disc): "
+      << supports << ".</p>";
   return o.str();
 }
 
 std::string thresholds() {
   std::ostringstream o;
-  o << "<table><tr><th>state</th><th>damage index (broken / initial pore-springs)</th>"
-       "<th>max drift (|top displacement| / height)</th></tr>";
-  for (std::size_t k = 0; k < 5; ++k)
+  o << "<table class=\"thresholds\"><tr><th>state</th><th>damage index (broken / initial pore-springs)</th>"
+       "<th>max drift (|top displacement| / height)</th><th>basis of the state's lower bounds</th></tr>";
+  for (std::size_t k = 0; k < 5; ++k) {
     o << "<tr>" << state_cell(static_cast<DamageState>(k)) << "<td>" << bounds(damage_thresholds.damage_index, k, true)
-      << "</td><td>" << bounds(damage_thresholds.drift, k, true) << "</td></tr>";
-  o << "</table><p class=\"note\">The run's state is the worse of the two; a member's state uses its damage index. "
+      << "</td><td>" << bounds(damage_thresholds.drift, k, true) << "</td><td class=\"basis\">";
+    if (k == 0)
+      o << "&ndash;";
+    else
+      o << "damage index: " << esc(damage_threshold_basis.damage_index[k - 1])
+        << "; drift: " << esc(damage_threshold_basis.drift[k - 1]);
+    o << "</td></tr>";
+  }
+  o << "</table><p class=\"note\">Basis: the drift bounds 0.5&nbsp;%, 1&nbsp;% and 2&nbsp;% are the transient drifts "
+       "FEMA 356 (2000) Table C1-3 gives as typical of concrete walls at Immediate Occupancy, Life Safety and "
+       "Collapse Prevention (indicative values, not acceptance criteria; for concrete frames it gives 1, 2 and "
+       "4&nbsp;%, which mdem does not switch to). The 0.1&nbsp;% drift bound and every damage-index bound are "
+       "mdem's own, not calibrated against tests. "
+       "The run's state is the worse of the two; a member's state uses its damage index. "
        "Crack density: broken pore-springs per m&sup2; of the member's area, each disc standing for its "
        "triangular-packing cell (2r)&sup2;&middot;&radic;3/2. Residual drift: mean of the last 5&nbsp;% of the "
        "top-displacement samples over the height.</p>";
@@ -159,37 +184,42 @@ std::string thresholds() {
 std::string stage_grid(const RunReport& r) {
   std::ostringstream o;
   if (r.stages.empty()) return "<p class=\"note\">No frames in the run file: no stage figures.</p>";
-  o << "<table class=\"stages\"><tr>";
   const double M = static_cast<double>(r.summary.bonds);
+  o << "<ol class=\"note\">";
   for (std::size_t s = 0; s < r.stages.size(); ++s) {
     const Stage& st = r.stages[s];
-    o << "<th>stage " << s + 1 << "<br><span class=\"note\">" << esc(st.label) << "<br>t = " << num(st.time)
-      << " s, " << st.broken << " broken" << (M > 0 ? " (" + pct(st.broken / M) + ")" : "") << "</span></th>";
+    o << "<li>stage " << s + 1 << ": " << esc(st.label) << ", t = " << num(st.time) << " s, " << st.broken
+      << " broken" << (M > 0 ? " (" + pct(st.broken / M) + ")" : "") << "</li>";
   }
-  o << "</tr>";
+  o << "</ol><p class=\"note\">Each image has a scale bar in metres; the images are shown at their own size "
+       "(text 11&ndash;12 px) and wrap onto more rows when the run is wide.</p>";
   for (Panel p : all_panels) {
     const auto k = static_cast<std::size_t>(p);
-    o << "<tr><td colspan=\"" << r.stages.size() << "\" style=\"text-align:left\"><b>" << panel_title(p) << "</b>";
+    o << "<p><b>" << panel_title(p) << "</b>";
     if (p == Panel::springs)
       o << " &nbsp; " << swatch(intact_colour) << "intact " << swatch(tension_colour) << "cracked by tension "
         << swatch(shear_colour) << "cracked by shear; reinforcement (divisions named rebar...) bold black";
-    if (p == Panel::velocity) o << " &nbsp; disc colour |v| (dark = slow, yellow = |v|max), arrows for direction";
-    if (p == Panel::force) o << " &nbsp; line width &prop; normal compressive force (pore-spring + contact)";
+    if (p == Panel::velocity)
+      o << " &nbsp; disc colour: speed <b>relative to the ground</b>, |v &minus; v<sub>ground</sub>|, where "
+           "v<sub>ground</sub> is the mean velocity of the ground supports in that frame (absolute |v| when the run "
+           "has no ground supports); the colour bar below each image is in m/s and shared by the stages; arrows "
+           "for direction";
+    if (p == Panel::force)
+      o << " &nbsp; line width &prop; normal compressive force (pore-spring + contact); the key below each image "
+           "gives the width of the largest force over the stages, of its half and of its quarter, in kN";
     if (!r.panel_notes[k].empty()) o << " <span class=\"note\">" << esc(r.panel_notes[k]) << "</span>";
-    o << "</td></tr><tr>";
+    o << "</p><div class=\"stagerow\">";
     for (std::size_t s = 0; s < r.stages.size(); ++s) {
       const PanelFiles& f = r.panels[s][k];
-      o << "<td>";
-      if (!f.png.empty()) {
-        o << "<a href=\"" << esc(f.png) << "\"><img src=\"" << esc(f.png) << "\" alt=\"" << panel_name(p) << " stage "
-          << s + 1 << "\"></a>";
-        if (!f.svg.empty()) o << "<br><a class=\"note\" href=\"" << esc(f.svg) << "\">svg</a>";
-      }
-      o << "</td>";
+      if (f.png.empty()) continue;
+      o << "<figure><a href=\"" << esc(f.png) << "\"><img src=\"" << esc(f.png) << "\" width=\"" << r.view.width
+        << "\" height=\"" << r.view.height << "\" alt=\"" << panel_name(p) << " stage " << s + 1 << "\"></a>"
+        << "<figcaption>stage " << s + 1 << ": " << esc(r.stages[s].label);
+      if (!f.svg.empty()) o << " &middot; <a href=\"" << esc(f.svg) << "\">svg</a>";
+      o << "</figcaption></figure>";
     }
-    o << "</tr>";
+    o << "</div>";
   }
-  o << "</table>";
   return o.str();
 }
 

@@ -30,6 +30,7 @@ Json run_json(const RunSummary& s, bool with_schema) {
   j["max_drift"] = number_or_null(s.max_drift);
   j["residual_drift"] = number_or_null(s.residual_drift);
   j["peak_base_shear"] = number_or_null(s.peak_base_shear);
+  j["peak_top_displacement"] = number_or_null(s.peak_top_displacement);
   j["fracture_work"] = number_or_null(s.fracture_work);
   if (s.pushover) {
     const auto& p = *s.pushover;
@@ -55,7 +56,8 @@ Json run_json(const RunSummary& s, bool with_schema) {
                        {"cracks_shear", d.cracks_shear},
                        {"area", d.area},
                        {"crack_density", d.crack_density},
-                       {"damage_state", to_string(d.state)}};
+                       {"damage_state", to_string(d.state)},
+                       {"support", d.support}};
   }
   return j;
 }

@@ -123,6 +123,79 @@ TEST_F(ThreeDiscs, VelocityColourScalesWithSpeed) {
   EXPECT_TRUE(near(png.at(view.px(p[4]) - off, view.py(p[5]) + off / 2), speed_colour(1.0), 0));
 }
 
+// Pixels of the key band that are not background: the tick labels' glyphs.
+int inked(const Png& png, int x0, int x1, int y0, int y1) {
+  int n = 0;
+  for (int y = std::max(y0, 0); y < std::min(y1, png.height()); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x1, png.width()); ++x) {
+      const Rgb c = png.at(x, y);
+      n += c.r < 128 && c.g < 128 && c.b < 128;
+    }
+  return n;
+}
+
+// Below the drawing: a scale bar (half filled) whose length is a round number of metres, and
+// the velocity panel's colour bar from speed_colour(0) to speed_colour(1) with numbers under
+// its ends and middle.
+TEST_F(ThreeDiscs, KeyBandHasAScaleBarAndAVelocityColourBarWithNumbers) {
+  const Png png(draw(Panel::velocity, 1));
+  ASSERT_TRUE(png.ok());
+  EXPECT_GE(view.width, view_min_width);
+  const double y0 = view.height - view.footer;
+  // Scale bar: the triangle's view is ~0.23 m wide over ≥ 320 px; the bar is ≤ 32 % of the width.
+  const double len = scale_bar_length((0.32 * view.width - 8) / view.scale);
+  ASSERT_GT(len, 0);
+  const double w = len * view.scale;
+  EXPECT_GT(w, 0.32 * view.width / 2.5 - 8);  // a 1-2-5 step is at most 2.5× short of the room
+  EXPECT_TRUE(near(png.at(8 + 0.25 * w, y0 + 24), {0, 0, 0}, 30));        // filled half
+  EXPECT_TRUE(near(png.at(8 + 0.75 * w, y0 + 24), {255, 255, 255}, 30));  // open half
+  EXPECT_GT(inked(png, static_cast<int>(8 + w) - 20, static_cast<int>(8 + w) + 30, static_cast<int>(y0) + 30,
+                  view.height),
+            5);  // "… m" under its end
+
+  const double x0 = 0.4 * view.width, x1 = view.width - 28, yb = y0 + 18 + 4;
+  for (int bin : {6, 32, 57}) {  // the bar is 64 steps of colour; sample their centres
+    const double f = (bin + 0.5) / 64;
+    EXPECT_TRUE(near(png.at(x0 + f * (x1 - x0), yb), speed_colour(f), 2)) << bin;
+  }
+  for (double f : {0.0, 0.5, 1.0}) {
+    const int x = static_cast<int>(x0 + f * (x1 - x0));
+    EXPECT_GT(inked(png, x - 14, x + 14, static_cast<int>(y0) + 30, view.height), 5) << "tick label at " << f;
+  }
+}
+
+TEST(Figures, ScaleBarIsOneTwoOrFiveTimesAPowerOfTen) {
+  EXPECT_DOUBLE_EQ(scale_bar_length(0.37), 0.2);
+  EXPECT_DOUBLE_EQ(scale_bar_length(3.0), 2.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(0.05), 0.05);
+  EXPECT_DOUBLE_EQ(scale_bar_length(7.0), 5.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(0.0), 0.0);
+}
+
+// The velocity panel shows |v − v_ground|: adding the same velocity to every disc (the ground
+// supports included) changes neither the ground-relative speeds nor the scale.
+TEST(Figures, VelocityIsRelativeToTheGround) {
+  const fs::path dir = fs::temp_directory_path() / ("mdem_reports_ground_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  test::RunData still = test::wall_run(8, 5, 3, 5), moving = still;
+  for (auto& v : moving.velocity)
+    for (std::size_t i = 0; i < v.size(); i += 2) v[i] += 0.3, v[i + 1] -= 0.1;
+  test::write_run((dir / "still.h5").string(), still);
+  test::write_run((dir / "moving.h5").string(), moving);
+  const RunFile a((dir / "still.h5").string()), b((dir / "moving.h5").string());
+  const FrameData da = load_frame(a, 1), db = load_frame(b, 1);
+  EXPECT_TRUE(db.has_ground);
+  EXPECT_NEAR(db.ground_vx - da.ground_vx, 0.3, 1e-12);
+  EXPECT_NEAR(db.ground_vz - da.ground_vz, -0.1, 1e-12);
+  PanelScales sa, sb;
+  widen_scales(sa, a, da);
+  widen_scales(sb, b, db);
+  ASSERT_GT(sa.speed_max, 0.01);  // the top sways at 2π·0.01 m/s at most
+  EXPECT_NEAR(sb.speed_max, sa.speed_max, 1e-12);
+  fs::remove_all(dir);
+}
+
 TEST(Figures, SpeedColourEnds) {
   EXPECT_TRUE(near(speed_colour(0), {68, 1, 84}, 0));
   EXPECT_TRUE(near(speed_colour(1), {253, 231, 37}, 0));

@@ -79,6 +79,7 @@ Expected expected_for(const test::RunData& r, const std::string& file, const std
   double sum = 0;
   for (std::size_t k = top.size() - last; k < top.size(); ++k) sum += top[k];
   n[prefix + "max_drift"] = peak / H;
+  n[prefix + "peak_top_displacement"] = peak;
   n[prefix + "residual_drift"] = std::abs(sum / static_cast<double>(last)) / H;
   double vmax = 0;
   for (double v : r.series.at("base_shear")) vmax = std::max(vmax, std::abs(v));
@@ -147,6 +148,9 @@ TEST(Summary, EveryNumberMatchesTheRunFile) {
   expect_matches(j, expected_for(data, run, ""));
   EXPECT_EQ(j.strings.at("schema"), "mdem-summary/1");
   EXPECT_TRUE(j.bools.at("complete"));
+  // The footing's discs are all ground supports: a support, not a member.
+  EXPECT_TRUE(j.bools.at("divisions.footing.support"));
+  EXPECT_FALSE(j.bools.at("divisions.wall.support"));
 }
 
 TEST(Summary, SeveralRunsGoUnderRuns) {
@@ -186,6 +190,7 @@ TEST(Summary, NoTopDisplacementGivesNullDrift) {
   generate_report({run}, (dir / "report").string(), opt);
   const test::FlatJson j = test::JsonReader(slurp(dir / "report" / "summary.json")).parse();
   EXPECT_TRUE(j.nulls.count("max_drift"));
+  EXPECT_TRUE(j.nulls.count("peak_top_displacement"));
   EXPECT_TRUE(j.nulls.count("residual_drift"));
   EXPECT_TRUE(j.nulls.count("peak_base_shear"));
   EXPECT_TRUE(j.nulls.count("damage_state_by_drift"));
