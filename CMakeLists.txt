@@ -34,6 +34,7 @@ find_package(pugixml REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)  # giflib: the report's crack-progression GIF
 
 # Headers shared by every library (include/mdem/: vocabulary types and header-only helpers;
 # mdem/hash.hpp is a thin class over libxxhash, hence the link).

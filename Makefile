@@ -12,7 +12,7 @@ CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = build-essential cmake ninja-build pkg-config \
   libeigen3-dev libnlopt-cxx-dev libgsl-dev libyaml-cpp-dev libhdf5-dev hdf5-tools \
   libgtest-dev libcli11-dev libfmt-dev libcairo2-dev libplplot-dev plplot-driver-cairo \
-  libxxhash-dev nlohmann-json3-dev libpugixml-dev \
+  libxxhash-dev nlohmann-json3-dev libpugixml-dev libgif-dev \
   python3-paraview libopenmpi-dev openmpi-bin
 # python3-paraview (ParaView 5.11 with pvpython and pvbatch): the test that loads run.xdmf in
 # ParaView's XDMF readers (tests/solver/test_xdmf_paraview.cpp), docs/paraview_last_frame.py.

@@ -9,15 +9,19 @@
 #include <filesystem>
 
 #include "mdem/constants.hpp"
+#include "reports/filter.hpp"
 #include "reports/spectrum.hpp"
 
 namespace mdem::reports {
 namespace {
 
 constexpr double g0 = standard_gravity;  // m/s², for spectra in g
+// Low-pass cut-off of the base-shear trend: earthquake records carry most of their energy below
+// ~5 Hz, while a stiff wall's own band (tens of Hz) lies well above it.
+constexpr double base_shear_cutoff_hz = 5.0;
 
 // Colour map 0 indices used below; index 0 is the (white) background.
-enum Colour : PLINT { black = 1, red = 2, blue = 3, green = 4, orange = 5, purple = 6, light_grey = 7 };
+enum Colour : PLINT { black = 1, red = 2, blue = 3, green = 4, orange = 5, purple = 6, light_grey = 7, light_blue = 8 };
 
 struct Curve {
   std::vector<double> x, y;
@@ -77,10 +81,10 @@ void render(const char* device, const std::string& file, const std::string& titl
   pls.sdev(device);
   pls.sfnam(file.c_str());
   pls.spage(0, 0, 720, 440, 0, 0);
-  const PLINT r[] = {255, 0, 214, 31, 44, 255, 148, 220};
-  const PLINT g[] = {255, 0, 39, 119, 160, 127, 103, 220};
-  const PLINT b[] = {255, 0, 40, 180, 44, 14, 189, 220};
-  pls.scmap0(r, g, b, 8);
+  const PLINT r[] = {255, 0, 214, 31, 44, 255, 148, 220, 166};
+  const PLINT g[] = {255, 0, 39, 119, 160, 127, 103, 220, 200};
+  const PLINT b[] = {255, 0, 40, 180, 44, 14, 189, 220, 232};
+  pls.scmap0(r, g, b, 9);
   pls.init();
   pls.adv(0);
   pls.schr(0, 0.9);
@@ -264,7 +268,24 @@ std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary
   if (have_shear) {
     std::vector<double> kn(shear.size());
     std::transform(shear.begin(), shear.end(), kn.begin(), [](double v) { return v / 1000; });
-    out.push_back(p.plot("base_shear", "base shear", "time [s]", "base shear [kN]", {{tcut(shear), kn, "", blue}}));
+    // The raw series of a stiff structure is a band at its own frequencies; the low-pass curve
+    // over it shows the force at the ground motion's frequencies.
+    const double dt = kn.size() > 1 ? (t[kn.size() - 1] - t[0]) / static_cast<double>(kn.size() - 1) : 0.0;
+    const std::vector<double> smooth = lowpass(kn, dt, base_shear_cutoff_hz);
+    const std::string filter = "Gaussian-weighted centred moving average (zero phase, GSL gsl_filter_gaussian), " +
+                               fmt("σ = %.3g ms", 1000 * lowpass_sigma(base_shear_cutoff_hz)) + ", cut-off (−3 dB) " +
+                               fmt("%.3g Hz", base_shear_cutoff_hz) + "; gain exp(−2π²σ²f²)";
+    if (!smooth.empty()) {
+      PlotResult r = p.plot("base_shear", "base shear", "time [s]", "base shear [kN]",
+                            {{tcut(shear), kn, "raw", light_blue, 1, 1.0},
+                             {tcut(shear), smooth, fmt("low-pass %.3g Hz", base_shear_cutoff_hz), black, 1, 2.0}});
+      r.note = "raw in light blue; black: low-pass, " + filter + ".";
+      out.push_back(r);
+    } else {
+      PlotResult r = p.plot("base_shear", "base shear", "time [s]", "base shear [kN]", {{tcut(shear), kn, "", blue}});
+      r.note = "no low-pass curve: the series is sampled every " + fmt("%.3g s", dt) + ", coarser than the filter's σ (" + filter + ").";
+      out.push_back(r);
+    }
   } else {
     out.push_back(skipped("base_shear", "base shear", why));
   }
@@ -282,10 +303,30 @@ std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary
   }
 
   if (have_shear && have_top) {
+    // A long record draws many loops over each other; one colour per quarter of the run's time
+    // shows which loops came when.
     const std::size_t n = std::min(shear.size(), top.size());
-    Curve c{std::vector<double>(drift_pc.begin(), drift_pc.begin() + static_cast<std::ptrdiff_t>(n)), {}, "", black};
-    for (std::size_t k = 0; k < n; ++k) c.y.push_back(shear[k] / 1000);
-    out.push_back(p.plot("hysteresis", "hysteresis: base shear vs top drift", "drift [%]", "base shear [kN]", {c}));
+    const PLINT window_colours[] = {blue, green, orange, red};
+    constexpr std::size_t windows = 4;
+    const double t0 = t.empty() ? 0.0 : t[0], t1 = n ? t[n - 1] : t0;
+    std::vector<Curve> loops(windows);
+    for (std::size_t w = 0; w < windows; ++w) {
+      const double a = t0 + (t1 - t0) * static_cast<double>(w) / windows, b = t0 + (t1 - t0) * static_cast<double>(w + 1) / windows;
+      loops[w].label = fmt("t %.3g", a) + fmt("–%.3g s", b);
+      loops[w].colour = window_colours[w];
+    }
+    std::size_t previous = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t w = t1 > t0 ? std::min(windows - 1, static_cast<std::size_t>((t[k] - t0) / (t1 - t0) * windows)) : 0;
+      if (k > 0 && w != previous) loops[w].x.push_back(drift_pc[k - 1]), loops[w].y.push_back(shear[k - 1] / 1000);  // joins the loops
+      loops[w].x.push_back(drift_pc[k]);
+      loops[w].y.push_back(shear[k] / 1000);
+      previous = w;
+    }
+    std::erase_if(loops, [](const Curve& c) { return c.x.empty(); });
+    PlotResult r = p.plot("hysteresis", "hysteresis: base shear vs top drift", "drift [%]", "base shear [kN]", loops);
+    r.note = "coloured by time: blue, green, orange, red for the four quarters of the run (legend).";
+    out.push_back(r);
   } else {
     out.push_back(skipped("hysteresis", "hysteresis", !have_shear ? why : why_top));
   }
@@ -371,8 +412,11 @@ std::vector<PlotResult> make_plots(const RunFile& run, const RunSummary& summary
     const Spectrum s = response_spectrum(tcut(ag), ag, 0.05, spectrum_periods());
     Curve c{s.period, s.psa, "", purple};
     for (double& v : c.y) v /= g0;
-    out.push_back(p.plot("spectrum", "elastic response spectrum of the ground acceleration (5% damping)", "period T [s]",
-                         "pseudo-spectral acceleration [g]", {c}, true));
+    PlotResult r = p.plot("spectrum", "elastic response spectrum of the ground acceleration (5% damping)", "period T [s]",
+                          "pseudo-spectral acceleration [g]", {c}, true);
+    r.note = "The structure's period T1 is not marked: run.h5 stores none (mdem does no modal analysis), and the "
+             "top displacement of a run under a record has no free-vibration part to read it from.";
+    out.push_back(r);
   } else {
     out.push_back(skipped("spectrum", "elastic response spectrum", why_ag));
   }

@@ -24,7 +24,7 @@ mdem_folder_tests(solver mdem_solver mdem_h5)
 mdem_folder_tests(records mdem_records)
 mdem_folder_tests(structures mdem_structures mdem_solver)
 mdem_folder_tests(calibrate mdem_calibrate)
-mdem_folder_tests(reports mdem_reports mdem_h5 nlohmann_json::nlohmann_json)
+mdem_folder_tests(reports mdem_reports mdem_h5 nlohmann_json::nlohmann_json PkgConfig::GIF)
 mdem_folder_tests(app mdem_app mdem_validation)
 mdem_folder_tests(validation mdem_validation)
 
