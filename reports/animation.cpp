@@ -1,110 +1,145 @@
-// Crack progression as a GIF: springs panels of the frames, joined by ffmpeg when it is on PATH.
+// Crack progression as an animated GIF written in-process with giflib: the springs panel of the frames.
 #include <fcntl.h>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
+#include <gif_lib.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <cairo.h>
+
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <unordered_map>
 
 #include "reports/report_parts.hpp"
 
-extern char** environ;
-
 namespace mdem::reports {
-
-std::string find_on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return {};
-  std::istringstream in(path);
-  std::string dir;
-  while (std::getline(in, dir, ':')) {
-    const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? std::string(".") : dir) / program;
-    if (::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return candidate.string();
-  }
-  return {};
-}
 
 namespace {
 
-// Runs argv[0] with the arguments, stdin from /dev/null, stdout and stderr to `log`.
-// Returns the exit status (or -1 when it could not start).
-int run_program(const std::vector<std::string>& argv, const std::string& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+// One palette for every frame: the panel's own colours exactly (so a red crack stays #d62728),
+// then a 6×6×6 cube for anti-aliased edges. 216 + 15 < 256 entries.
+class Palette {
+ public:
+  Palette() {
+    for (int r = 0; r < 6; ++r)
+      for (int g = 0; g < 6; ++g)
+        for (int b = 0; b < 6; ++b) add({static_cast<uint8_t>(51 * r), static_cast<uint8_t>(51 * g), static_cast<uint8_t>(51 * b)});
+    for (Rgb c : {intact_colour, tension_colour, shear_colour, support_colour, Rgb{200, 200, 200}, Rgb{150, 0, 150}})
+      exact_[key(c)] = add(c);
+    for (std::size_t d = 0; d < 10; ++d) exact_[key(division_colour(d))] = add(division_colour(d));
+    while (colours_.size() < 256) colours_.push_back({255, 255, 255});
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
+  GifByteType index(uint8_t r, uint8_t g, uint8_t b) const {
+    const auto it = exact_.find(key({r, g, b}));
+    if (it != exact_.end()) return it->second;
+    auto q = [](uint8_t v) { return (v + 25) / 51; };
+    return static_cast<GifByteType>(36 * q(r) + 6 * q(g) + q(b));
+  }
+  const std::vector<GifColorType>& colours() const { return colours_; }
 
-std::string first_line(const std::string& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;  // ffmpeg puts the reason last
-  return last;
+ private:
+  static uint32_t key(Rgb c) { return (uint32_t{c.r} << 16) | (uint32_t{c.g} << 8) | c.b; }
+  GifByteType add(Rgb c) {
+    colours_.push_back({c.r, c.g, c.b});
+    return static_cast<GifByteType>(colours_.size() - 1);
+  }
+  std::vector<GifColorType> colours_;
+  std::unordered_map<uint32_t, GifByteType> exact_;
+};
+
+// Writes the GIF; returns an empty string or why it failed.
+std::string write_gif(const std::string& path, const RunFile& run, const View& view) {
+  const std::size_t F = run.frame_count();
+  const std::size_t count = std::min<std::size_t>(F, 200);
+  const double M = static_cast<double>(run.bond_count());
+  const Palette palette;
+  int err = 0;
+  // Opened here, not by EGifOpenFileName (which creates files 0600), so the GIF gets the
+  // umask's permissions like every other figure.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  if (fd < 0) return std::string("cannot create ") + path;
+  GifFileType* gif = EGifOpenFileHandle(fd, &err);  // owns fd from here
+  if (!gif) {
+    ::close(fd);
+    return GifErrorString(err);
+  }
+  auto fail = [&](const char* what) {
+    const std::string why = std::string(what) + ": " + (GifErrorString(gif->Error) ? GifErrorString(gif->Error) : "?");
+    EGifCloseFile(gif, &err);
+    return why;
+  };
+  ColorMapObject* map = GifMakeMapObject(256, palette.colours().data());
+  EGifSetGifVersion(gif, true);
+  const int screen = EGifPutScreenDesc(gif, view.width, view.height, 8, 0, map);
+  GifFreeMapObject(map);
+  if (screen == GIF_ERROR) return fail("screen descriptor");
+  // Loop forever (the NETSCAPE2.0 application extension).
+  const unsigned char loop[] = {1, 0, 0};
+  if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
+      EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR || EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR ||
+      EGifPutExtensionTrailer(gif) == GIF_ERROR)
+    return fail("loop extension");
+
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, view.width, view.height);
+  std::vector<GifByteType> line(static_cast<std::size_t>(view.width));
+  PanelScales none;
+  std::string why;
+  for (std::size_t k = 0; k < count && why.empty(); ++k) {
+    const std::size_t f = count > 1 ? k * (F - 1) / (count - 1) : 0;
+    const FrameData d = load_frame(run, f, false);
+    std::size_t broken = 0;
+    for (uint8_t s : d.bond_state) broken += s != 0;
+    char caption[128];
+    std::snprintf(caption, sizeof caption, "t = %.4g s   broken %zu (%.3g %%)", d.time, broken, M > 0 ? 100 * broken / M : 0.0);
+    cairo_t* cr = cairo_create(surface);
+    draw_panel(cr, run, d, Panel::springs, view, none, caption);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+
+    GraphicsControlBlock gcb{DISPOSAL_UNSPECIFIED, false, 10, NO_TRANSPARENT_COLOR};  // 10 frames/s
+    GifByteType ext[4];
+    EGifGCBToExtension(&gcb, ext);
+    if (EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, 4, ext) == GIF_ERROR ||
+        EGifPutImageDesc(gif, 0, 0, view.width, view.height, false, nullptr) == GIF_ERROR) {
+      why = "frame header";
+      break;
+    }
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    for (int y = 0; y < view.height; ++y) {
+      const auto* row = reinterpret_cast<const uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+      for (int x = 0; x < view.width; ++x)
+        line[static_cast<std::size_t>(x)] = palette.index((row[x] >> 16) & 0xff, (row[x] >> 8) & 0xff, row[x] & 0xff);
+      if (EGifPutLine(gif, line.data(), view.width) == GIF_ERROR) {
+        why = "image data";
+        break;
+      }
+    }
+  }
+  cairo_surface_destroy(surface);
+  if (!why.empty()) return fail(why.c_str());
+  if (EGifCloseFile(gif, &err) == GIF_ERROR) return std::string("closing: ") + GifErrorString(err);
+  return {};
 }
 
 }  // namespace
 
 std::string make_animation(const RunFile& run, const View& view, const std::string& figdir, const std::string& prefix,
                            std::string& note) {
-  const std::string ffmpeg = find_on_path("ffmpeg");
-  if (ffmpeg.empty()) {
-    note = "Animation skipped: ffmpeg is not on PATH (install the Debian package ffmpeg for a crack-progression GIF).";
-    return {};
-  }
-  const std::size_t F = run.frame_count();
-  if (F < 2) {
+  if (run.frame_count() < 2) {
     note = "Animation skipped: fewer than two frames.";
     return {};
   }
   namespace fs = std::filesystem;
-  const fs::path frames = fs::path(figdir) / (prefix + "anim_frames");
-  fs::remove_all(frames);
-  fs::create_directories(frames);
-  const std::size_t count = std::min<std::size_t>(F, 200);
-  const double M = static_cast<double>(run.bond_count());
-  PanelScales none;
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t f = count > 1 ? k * (F - 1) / (count - 1) : 0;
-    const FrameData d = load_frame(run, f, false);
-    std::size_t broken = 0;
-    for (uint8_t s : d.bond_state) broken += s != 0;
-    char caption[128], name[32];
-    std::snprintf(caption, sizeof caption, "t = %.4g s   broken %zu (%.3g %%)", d.time, broken, M > 0 ? 100 * broken / M : 0.0);
-    std::snprintf(name, sizeof name, "frame_%04zu.png", k);
-    write_panel_png((frames / name).string(), run, d, Panel::springs, view, none, caption);
-  }
   const std::string gif = prefix + "cracks.gif";
-  const std::string log = (frames / "ffmpeg.log").string();
-  // Even dimensions and a palette fitted to the frames keep the GIF sharp and small.
-  const int rc = run_program({ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-framerate", "10", "-i",
-                              (frames / "frame_%04d.png").string(), "-vf",
-                              "split[a][b];[a]palettegen=max_colors=64[p];[b][p]paletteuse", "-loop", "0",
-                              (fs::path(figdir) / gif).string()},
-                             log);
-  const std::string reason = rc == 0 ? "" : first_line(log);
-  fs::remove_all(frames);
-  if (rc != 0 || !fs::exists(fs::path(figdir) / gif)) {
-    note = "Animation skipped: ffmpeg failed (exit status " + std::to_string(rc) + (reason.empty() ? "" : ": " + reason) + ").";
+  const fs::path target = fs::path(figdir) / gif;
+  const fs::path partial = target.string() + ".partial";
+  const std::string why = write_gif(partial.string(), run, view);
+  std::error_code ec;
+  if (why.empty()) fs::rename(partial, target, ec);
+  if (!why.empty() || ec) {
+    fs::remove(partial, ec);
+    note = "Animation skipped: the GIF could not be written (" + (why.empty() ? ec.message() : why) + ").";
     return {};
   }
   note.clear();

@@ -8,7 +8,7 @@ namespace mdem::reports {
 struct ReportOptions {
   std::vector<double> stage_times;  // s; empty: automatic stages (first crack, 1%, 5%, 20% broken, end)
   bool pdf = true;                  // also write report.pdf (cairo)
-  bool animation = true;            // crack progression GIF when ffmpeg is on PATH
+  bool animation = true;            // crack progression GIF (giflib, in-process)
 };
 
 // Writes outdir/report.html, outdir/summary.json, outdir/figures/*.png|svg (and

@@ -52,12 +52,9 @@ void write_atomically(const std::string& path, const std::string& text);
 // The top-level block `key:` of a YAML text, as written (no YAML parser in reports/).
 std::string yaml_block(const std::string& yaml, const std::string& key);
 
-// Full path of `program` on $PATH, or empty.
-std::string find_on_path(const std::string& program);
-
-// Renders the springs panel of every frame (at most 200, evenly spaced) and joins them
-// into <figdir>/<prefix>cracks.gif with ffmpeg. Returns the GIF's file name relative to
-// figdir, or empty with `note` saying why not.
+// Renders the springs panel of every frame (at most 200, evenly spaced, 10 frames/s) into
+// <figdir>/<prefix>cracks.gif with giflib, in-process (written as .partial, then renamed).
+// Returns the GIF's file name relative to figdir, or empty with `note` saying why not.
 std::string make_animation(const RunFile& run, const View& view, const std::string& figdir,
                            const std::string& prefix, std::string& note);
 

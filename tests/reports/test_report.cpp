@@ -1,4 +1,5 @@
-// generate_report end to end: page, links, PDF, comparison, animation with and without ffmpeg, errors.
+// generate_report end to end: page, links, PDF, comparison, animation, damage basis, supports, errors.
+#include <gif_lib.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,7 +10,9 @@
 #include <sstream>
 
 #include "mdem/input_error.hpp"
+#include "reports/figures.hpp"
 #include "reports/report.hpp"
+#include "reports/run_file.hpp"
 #include "run_h5.hpp"
 
 namespace mdem::reports {
@@ -44,26 +47,15 @@ void expect_references_exist(const fs::path& outdir) {
   }
 }
 
-// PATH set for one test and restored after (the animation looks for ffmpeg there).
-class ScopedPath {
- public:
-  explicit ScopedPath(const std::string& p) : old_(std::getenv("PATH") ? std::getenv("PATH") : "") { setenv("PATH", p.c_str(), 1); }
-  ~ScopedPath() { setenv("PATH", old_.c_str(), 1); }
-
- private:
-  std::string old_;
-};
-
 TEST(Report, EveryReferencedFileExists) {
   const fs::path dir = test::temp_dir("report");
   test::write_run((dir / "run.h5").string(), test::wall_run());
   const fs::path out = dir / "report";
-  ScopedPath path((dir / "nothing_here").string());  // no ffmpeg: animation skipped with a note
   generate_report({(dir / "run.h5").string()}, out.string(), {});
   expect_references_exist(out);
   const std::string html = slurp(out / "report.html");
   EXPECT_NE(html.find("test run"), std::string::npos);
-  EXPECT_NE(html.find("ffmpeg is not on PATH"), std::string::npos);
+  EXPECT_NE(html.find("src=\"figures/cracks.gif\""), std::string::npos);
   EXPECT_NE(html.find("c30.material.yaml"), std::string::npos);  // material block shown
   EXPECT_NE(html.find("stress–strain"), std::string::npos);       // skipped with a note: platen force all zero
   EXPECT_NE(html.find("/series/platen_force is all zero"), std::string::npos);
@@ -91,30 +83,83 @@ TEST(Report, ComparisonHasAColumnPerRun) {
   EXPECT_NE(html.find("run2_stage1_springs.png"), std::string::npos);
 }
 
-TEST(Report, AnimationWithFfmpegOnPath) {
+// The GIF is written in-process: one image per frame (up to 200) at the stage view's size,
+// read back with giflib's decoder.
+TEST(Report, AnimationIsAGifWithOneImagePerFrame) {
   const fs::path dir = test::temp_dir("anim");
-  const fs::path bin = dir / "bin";
-  fs::create_directories(bin);
-  // A stand-in ffmpeg: checks the frames exist and writes its last argument.
-  {
-    std::ofstream s(bin / "ffmpeg");
-    s << "#!/bin/sh\nfor a; do last=\"$a\"; done\n"
-         "ls \"$(dirname \"$last\")\"/anim_frames/frame_0000.png >/dev/null || exit 3\n"
-         "printf GIF89a > \"$last\"\n";
-  }
-  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
   test::write_run((dir / "run.h5").string(), test::wall_run(8, 5, 4, 10));
   const fs::path out = dir / "report";
   ReportOptions opt;
   opt.pdf = false;
-  {
-    ScopedPath path(bin.string() + ":/usr/bin:/bin");
-    generate_report({(dir / "run.h5").string()}, out.string(), opt);
-  }
-  EXPECT_TRUE(fs::exists(out / "figures" / "cracks.gif"));
-  EXPECT_FALSE(fs::exists(out / "figures" / "anim_frames"));
+  generate_report({(dir / "run.h5").string()}, out.string(), opt);
+  const fs::path gif_path = out / "figures" / "cracks.gif";
+  ASSERT_TRUE(fs::exists(gif_path));
+  EXPECT_FALSE(fs::exists(out / "figures" / "cracks.gif.partial"));
   EXPECT_NE(slurp(out / "report.html").find("src=\"figures/cracks.gif\""), std::string::npos);
+  int err = 0;
+  GifFileType* gif = DGifOpenFileName(gif_path.c_str(), &err);
+  ASSERT_NE(gif, nullptr) << GifErrorString(err);
+  ASSERT_EQ(DGifSlurp(gif), GIF_OK) << GifErrorString(gif->Error);
+  EXPECT_EQ(gif->ImageCount, 4);  // 4 frames in the run
+  const RunFile run((dir / "run.h5").string());
+  const View v = make_view(run);
+  EXPECT_EQ(gif->SWidth, v.width);
+  EXPECT_EQ(gif->SHeight, v.height);
+  // The last frame has cracks: some pixel of it is the tension colour, exactly (it is in the palette).
+  const SavedImage& last = gif->SavedImages[gif->ImageCount - 1];
+  const ColorMapObject* map = gif->SColorMap;
+  bool red = false;
+  for (int k = 0; k < last.ImageDesc.Width * last.ImageDesc.Height && !red; ++k) {
+    const GifColorType c = map->Colors[last.RasterBits[k]];
+    red = c.Red == tension_colour.r && c.Green == tension_colour.g && c.Blue == tension_colour.b;
+  }
+  EXPECT_TRUE(red);
+  DGifCloseFile(gif, &err);
   expect_references_exist(out);
+}
+
+// The text between `from` and the next `to` after it.
+std::string between(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t a = text.find(from);
+  if (a == std::string::npos) return {};
+  const std::size_t b = text.find(to, a + from.size());
+  return text.substr(a, b == std::string::npos ? std::string::npos : b - a);
+}
+
+// The page says where each damage-state bound comes from, keeps the support ("footing", all
+// discs ground supports) out of the members' table, and draws the base shear's low-pass curve.
+TEST(Report, DamageBasisSupportsApartAndFilteredBaseShear) {
+  const fs::path dir = test::temp_dir("basis");
+  test::write_run((dir / "run.h5").string(), test::wall_run());
+  const fs::path out = dir / "report";
+  ReportOptions opt;
+  opt.animation = false;
+  generate_report({(dir / "run.h5").string()}, out.string(), opt);
+  const std::string html = slurp(out / "report.html");
+  const std::string thresholds = between(html, "<table class=\"thresholds\">", "</table>");
+  ASSERT_FALSE(thresholds.empty());
+  EXPECT_NE(thresholds.find("FEMA 356 Table C1-3, concrete walls, Immediate Occupancy"), std::string::npos);
+  EXPECT_NE(thresholds.find("Collapse Prevention"), std::string::npos);
+  EXPECT_NE(thresholds.find("damage index: mdem&#39;s own bound"), std::string::npos);
+
+  const std::string members = between(html, "<h3>per member (division)</h3>", "</table>");
+  ASSERT_FALSE(members.empty());
+  EXPECT_NE(members.find(">wall<"), std::string::npos);
+  EXPECT_NE(members.find(">column<"), std::string::npos);
+  EXPECT_EQ(members.find("footing"), std::string::npos);
+  const std::string supports = between(html, "Supports, not members", "</p>");
+  EXPECT_NE(supports.find("footing"), std::string::npos);
+
+  // Peak top displacement: the fixture's top moves 0.01·sin(2πt) + 0.002·t; its peak of |·| is
+  // written with 3 digits in mm.
+  EXPECT_NE(html.find("peak top displacement (relative to the ground)"), std::string::npos);
+  EXPECT_NE(html.find("relative to the ground</b>"), std::string::npos);
+
+  const std::string shear = between(html, "<h3>base shear</h3>", "<h3>");
+  EXPECT_NE(shear.find("low-pass"), std::string::npos);
+  EXPECT_NE(shear.find("cut-off (−3 dB) 5 Hz"), std::string::npos);
+  EXPECT_NE(between(html, "<h3>hysteresis", "<h3>").find("coloured by time"), std::string::npos);
+  EXPECT_NE(between(html, "<h3>elastic response spectrum", "<h3>").find("T1 is not marked"), std::string::npos);
 }
 
 TEST(Report, UserStageTimes) {
