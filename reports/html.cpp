@@ -1,4 +1,5 @@
 // report.html: one self-contained page (inline CSS, figures beside it in figures/), one column per run.
+#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -316,7 +317,10 @@ std::string report_html(const std::vector<RunReport>& runs, const std::string& p
 
   // One row of cells per section, one cell per run: the comparison view reads across.
   auto section = [&](const std::string& heading, const std::function<std::string(const RunReport&)>& cell) {
-    o << "<h2>" << heading << "</h2>\n<table class=\"runs\"><tr>";
+    // An id per section ("#stages", "#damage") so a link or a headless screenshot can go straight to it.
+    std::string id;
+    for (char c : heading) id += c == ' ' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    o << "<h2 id=\"" << id << "\">" << heading << "</h2>\n<table class=\"runs\"><tr>";
     for (const RunReport& r : runs) {
       o << "<td style=\"width:" << 100 / runs.size() << "%\">";
       if (many) o << "<h3>" << esc(r.summary.label) << "</h3>";

@@ -174,7 +174,12 @@ void write_pdf(const std::string& path, const std::string& outdir, const std::ve
       const std::size_t fit = static_cast<std::size_t>(std::max(1.0, std::floor(avail_w / (r.view.width * min_panel_scale))));
       const std::size_t cols = std::min(r.stages.size(), fit);
       const double cell_w = avail_w / static_cast<double>(cols);
-      const double scale = std::min({cell_w / r.view.width, avail_h / r.view.height, 1.0});
+      double scale = std::min({cell_w / r.view.width, avail_h / r.view.height, 1.0});
+      // A tall run whose rows just miss two to a page: shrink to two rows (each with its
+      // panel title and gaps) as long as the text stays at min_panel_scale or more.
+      const double two_rows = (page_h - 2 * margin - 2 * (7 + 13)) / (2.0 * r.view.height);
+      if (scale > two_rows && two_rows >= min_panel_scale && (page_h - 2 * margin) / (scale * r.view.height + 20) < 2)
+        scale = two_rows;
       const double cell_h = r.view.height * scale;
       page.next();
       page.text("Stages: " + s.label, 12, true);
