@@ -46,7 +46,7 @@ TEST(ReportMaterials, RunFileKeepsTheMaterialsAndTheReportShowsThem) {
   EXPECT_NE(props[0].find("(measured in its virtual tests)"), std::string::npos) << props[0];
 
   const std::string html = read_text(std::filesystem::path(report) / "report.html");
-  const auto table = html.find("<h2>Materials</h2>");
+  const auto table = html.find("<h2 id=\"materials\">Materials</h2>");
   ASSERT_NE(table, std::string::npos);
   const std::string rows = html.substr(table, html.find("</table>", table) - table);
   EXPECT_NE(rows.find("concrete with bars"), std::string::npos);
