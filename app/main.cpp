@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/calibrate_command.hpp"
+#include "app/input_ranges.hpp"
 #include "app/demo_command.hpp"
 #include "app/output_path.hpp"
 #include "app/run_command.hpp"
@@ -35,11 +36,13 @@ std::vector<double> parse_times(const std::string& list) {
       std::size_t used = 0;
       const double t = std::stod(item, &used);
       // "nan" and "inf" parse as numbers: a figure captioned "t = nan s" is no stage.
-      if (used != item.size() || !std::isfinite(t) || t < 0.0) throw std::invalid_argument(item);
+      if (used != item.size() || !std::isfinite(t) || !mdem::app::inside(t, mdem::app::ranges::load_time))
+        throw std::invalid_argument(item);
       out.push_back(t);
     } catch (const std::exception&) {
-      throw mdem::InputError("--stages: expected times in seconds (finite, ≥ 0) separated by commas, got \"" + item +
-                             "\"");
+      throw mdem::InputError("--stages: expected times in seconds separated by commas, each " +
+                             mdem::app::range_text(mdem::app::Dimension::time, mdem::app::ranges::load_time) + ", got \"" +
+                             item + "\"");
     }
   }
   return out;
@@ -58,13 +61,15 @@ const CLI::Validator kDuration(
       } catch (const std::exception&) {
         v = 0.0;
       }
-      if (std::isfinite(v) && v > 0.0) {
+      // The range of the scenario's own `duration:` (app/input_ranges.hpp).
+      if (std::isfinite(v) && mdem::app::inside(v, mdem::app::ranges::run_duration)) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.17g", v);
         text = buf;
         return "";
       }
-      return "expected a finite duration > 0 (seconds, or with a unit: 10 ms, 2 s, 1 min), got \"" + text + "\"";
+      return "expected " + mdem::app::range_text(mdem::app::Dimension::time, mdem::app::ranges::run_duration) +
+             " (seconds, or with a unit: 10 ms, 2 s, 1 min), got \"" + text + "\"";
     },
     "TIME");
 

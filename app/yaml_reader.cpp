@@ -296,7 +296,7 @@ std::string qualified(std::string_view adjective, Dimension d) {
   const std::string_view name = dimension_name(d);
   return std::string(adjective) + " " + std::string(name.substr(name.find(' ') + 1));
 }
-
+}  // namespace
 
 // "a length" → "a positive length up to 1000 m"; "a number from 1 to 3"; "a number in (1, 10]".
 std::string range_text(Dimension d, const Range& r) {
@@ -309,10 +309,10 @@ std::string range_text(Dimension d, const Range& r) {
   return noun + " in " + (r.open_lo ? "(" : "[") + end(r.lo) + ", " + end(r.hi) + (r.open_hi ? ")" : "]") + unit;
 }
 
+
 bool inside(double v, const Range& r) {
   return (r.open_lo ? v > r.lo : v >= r.lo) && (r.open_hi ? v < r.hi : v <= r.hi);
 }
-}  // namespace
 
 double Node::number(const Range& r) const {
   const double v = number();

@@ -32,6 +32,12 @@ struct Range {
 // Nothing is coerced: a value that is not exactly what was asked for is an error.
 // Design note: loading rejects duplicate and non-scalar map keys once for the whole tree, which
 // yaml-cpp accepts silently, so lookups can take the first match.
+// The checks behind Node::number(Range) / quantity(Dimension, Range), for numbers that come from
+// the command line: `v` inside `r`, and the range as the messages say it ("a positive time up to
+// 1e+06 s").
+bool inside(double v, const Range& r);
+std::string range_text(Dimension d, const Range& r);
+
 class Node {
  public:
   // Missing file, YAML syntax error, duplicate key → InputError with location.

@@ -4,9 +4,9 @@
 # Northridge peak at 8.14 s is just outside, its strong phase is not).
 #   mdem sweep scenarios/sweeps/pier-ida.yaml -o pier-ida/ --jobs 2
 #   mdem report pier-ida/
-# Wall time: about 11 min on 2 quiet cores (one run of 8 s is ~2.9·10⁶ steps of 297 discs,
-# ~100 s on one thread, measured; runs that collapse stop earlier); rerun the same command to
-# continue an interrupted sweep. Docs: docs/sweep.md.
+# Wall time: 884 s (14 min 44 s) on 2 quiet cores, measured (each run of 8 s, ~2.9·10⁶ steps of
+# 297 discs, took 131–160 s on one thread); rerun the same command to continue an interrupted
+# sweep. Docs: docs/sweep.md.
 scenario: ../rc-pier-elcentro.yaml
 records: {folder: ../../records/data, unit: g}   # unit: for Northridge.dat (time, accel [g]); AT2 files state theirs
 intensity:

@@ -66,11 +66,14 @@ TEST(Cli, DurationTakesUnitsAsTheYamlDoes) {
     EXPECT_EQ(r.status, 0) << d << ": " << r.err;
     EXPECT_NE(r.out.find(" steps to 0.0002 s on 1 thread(s)"), std::string::npos) << d << ": " << r.out;
   }
-  const Ran bad = mdem_cli(dir, "run " + scenario + " -o " + (dir / "x.h5").string() + " --duration 10kg");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--duration: expected a finite duration > 0 (seconds, or with a unit: 10 ms, 2 s, 1 min), "
-                         "got \"10kg\""),
-            std::string::npos)
-      << bad.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  // The range is the scenario's `duration:` one (app/input_ranges.hpp): up to 10^6 s.
+  for (const char* d : {"10kg", "2e6", "0", "nan"}) {
+    const Ran bad = mdem_cli(dir, "run " + scenario + " -o " + (dir / "x.h5").string() + " --duration " + d);
+    EXPECT_EQ(bad.status, 2) << d;
+    EXPECT_NE(bad.err.find("--duration: expected a positive time up to 1e+06 s (seconds, or with a unit: 10 ms, 2 s, "
+                           "1 min), got \"" + std::string(d) + "\""),
+              std::string::npos)
+        << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.h5")) << d;
+  }
 }

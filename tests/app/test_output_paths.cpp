@@ -150,7 +150,7 @@ TEST(CheckedNumbers, AbsurdValuesAreRefusedAtTheirKeyAndWriteNothing) {
        {"a.yaml:27:11: duration: expected a positive time up to 1e+06 s, got \"1e300 s\""}},
       {"duration 1e6 s: too many steps", "a.yaml", replaced(b, "duration: 0.4 ms", "duration: 1e6 s"),
        "run a.yaml -q -o a.h5", {"a.yaml:27:11: duration: expected at most 1e+10 steps"}},
-      {"--duration 1e13", "b.yaml", b, "run b.yaml -q -o b.h5 --duration 1e13", {"--duration: expected at most"}},
+      {"--duration 1e13", "b.yaml", b, "run b.yaml -q -o b.h5 --duration 1e13", {"--duration: expected a positive time up to 1e+06 s"}},
       {"--duration nan", "c.yaml", b, "run c.yaml -q -o c.h5 --duration nan", {"--duration", "nan"}},
       {"--duration inf", "c.yaml", b, "run c.yaml -q -o c.h5 --duration inf", {"--duration", "inf"}},
       {"time_step.dt 1e-300 s", "d.yaml", b + "time_step: {dt: 1e-300 s}\n", "run d.yaml -q -o d.h5",
