@@ -630,6 +630,7 @@ int sweep_command(const SweepArgs& args) {
 #ifdef MDEM_WITH_MPI
   if (mpi.active() && mpi.rank() != 0) {
     if (!mpi.broadcast_ok(true)) return 2;  // rank 0 said why
+    catch_stop_signals();  // a signalled worker stops its run and tells rank 0 (worker_loop)
     worker_loop(exe, dir, spec.checkpoint_every);
     return 0;
   }
