@@ -203,15 +203,12 @@ class Child {
   bool test_kill_ = false, kill_sent_ = false;
 };
 
-// Waits for a child, polling (the test hook needs polls while it runs); on a stop signal the
-// child is stopped (Child::stop) and `stopped` is set.
-Attempt wait_for(Child& c, bool* stopped = nullptr) {
+// Waits for a child, polling (the test hook needs polls while it runs); with `stop_on_signal`,
+// a stop signal stops the child (Child::stop).
+Attempt wait_for(Child& c, bool stop_on_signal = false) {
   Attempt a;
   while (!c.poll(&a)) {
-    if (stopped != nullptr && g_stop_signal != 0) {
-      *stopped = true;
-      return c.stop();
-    }
+    if (stop_on_signal && g_stop_signal != 0) return c.stop();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return a;
@@ -594,8 +591,7 @@ void worker_loop(const std::string& exe, const fs::path& dir, const std::string&
     MPI_Recv(name, kMaxName, MPI_CHAR, 0, kTagName, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     const std::string run(name, strnlen(name, kMaxName));
     Child c(exe, dir / "runs" / run, job[1] == 1, checkpoint_every, job[2] == 1, run);
-    bool stopped = false;
-    const Attempt a = wait_for(c, &stopped);
+    const Attempt a = wait_for(c, true);  // its stop, if any, goes to rank 0 in ask[4]
     ask[0] = static_cast<double>(job[0]);
     ask[1] = a.exit_status;
     ask[2] = a.signal;
