@@ -198,6 +198,21 @@ struct Reinforcement {
   double bars_in_slice() const { return per_layer > 0.0 ? per_layer : thickness / spacing; }
   double area_per_layer() const { return bars_in_slice() * 0.25 * 3.141592653589793 * bar_diameter * bar_diameter; }
   double ratio() const { return layers * area_per_layer() / (width * thickness); }
+  // Stirrups (structure.stirrups): `legs` legs of Ø`stirrup_diameter` across the width every
+  // `stirrup_spacing` up the height. They are built as lines of rebar discs every
+  // `stirrup_lines`: the least multiple of the spacing that is at least 1.75 disc sizes, so that
+  // concrete is left between two lines; each line carries the steel of the stirrups it stands
+  // for.
+  bool stirrups = false;
+  double stirrup_diameter = 0.010, stirrup_legs = 2.0, stirrup_spacing = 0.100, stirrup_lines = 0.0;
+  SteelGrade stirrup_steel;
+  double stirrups_per_line() const { return stirrup_legs * stirrup_lines / stirrup_spacing; }
+  double stirrup_area_per_line() const {
+    return stirrups_per_line() * 0.25 * 3.141592653589793 * stirrup_diameter * stirrup_diameter;
+  }
+  double stirrup_ratio() const {
+    return stirrup_legs * 0.25 * 3.141592653589793 * stirrup_diameter * stirrup_diameter / (thickness * stirrup_spacing);
+  }
 };
 
 SteelGrade read_steel(const Node& n) {
@@ -311,7 +326,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     return structures::make_framed_wall(spec, seed);
   }
   if (kind == "rc_pier") {
-    s.allow_only({"template", "width", "height", "thickness", "packing", "rebars", "ground"});
+    s.allow_only({"template", "width", "height", "thickness", "packing", "rebars", "stirrups", "ground"});
     structures::RcPierSpec spec;
     set_length(s, "width", spec.width);
     set_length(s, "height", spec.height);
@@ -339,6 +354,23 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
       if (auto v = r->optional("diameter")) spec.rebars.diameter = v->quantity(D::length, ranges::disc_diameter);
       if (auto v = r->optional("anchored")) spec.rebars.anchored = v->boolean();
     }
+    const double link = spec.rebars.diameter > 0.0 ? spec.rebars.diameter : packing_spec->typical();
+    if (auto st = s.optional("stirrups")) {
+      st->allow_only({"bar_diameter", "legs", "spacing", "steel"});
+      bars->stirrups = true;
+      if (auto v = st->optional("bar_diameter")) bars->stirrup_diameter = v->quantity(D::length, ranges::bar_diameter);
+      if (auto v = st->optional("legs")) bars->stirrup_legs = v->number(ranges::bars_per_layer);
+      if (auto v = st->optional("spacing")) bars->stirrup_spacing = v->quantity(D::length, ranges::bar_spacing);
+      if (auto v = st->optional("steel")) bars->stirrup_steel = read_steel(*v);
+      if (!(bars->stirrup_legs > 0.0)) (*st)["legs"].fail("expected at least one leg");
+      if (spec.rebars.count < 2) (*st).fail("expected at least 2 bar lines (rebars.count) for the stirrups to hook around");
+      bars->stirrup_lines = bars->stirrup_spacing * std::max(1.0, std::ceil(1.75 * link / bars->stirrup_spacing));
+      if (!(bars->stirrup_lines < spec.height - link))
+        (st->has("spacing") ? (*st)["spacing"] : *st)
+            .fail(fmt::format("expected a spacing that leaves at least one stirrup line below the top of the {:g} m pier "
+                              "(lines every {:g} m at this disc size)", spec.height, bars->stirrup_lines));
+      spec.rebars.stirrup_lines = bars->stirrup_lines;
+    }
     spec.ground = read_ground(s.optional("ground"));
     check_structure_discs(s, spec.width, spec.height, spec.packing, &spec.ground);
     solver::Assembly a = structures::make_rc_pier(spec, seed);
@@ -346,7 +378,7 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     bars->layers = spec.rebars.count;
     bars->width = spec.width;
     bars->thickness = spec.thickness;
-    bars->link = spec.rebars.diameter > 0.0 ? spec.rebars.diameter : packing_spec->typical();
+    bars->link = link;
     const double steel = bars->area_per_layer();
     if (steel >= 0.5 * bars->link * spec.thickness)
       s["rebars"].fail("expected bars that fit in their discs: " + std::to_string(steel * 1e6) + " mm² of steel per layer in a " +
@@ -750,7 +782,7 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
     return cache.back().second;
   };
   if (bars.built)
-    for (const char* k : {"rebar", "steel"})
+    for (const char* k : {"rebar", "steel", "stirrup"})
       if (mats.has(k))
         mats[k].fail("expected no material for the bars: a rebar disc is the concrete around the bar, and the steel is "
                      "structure.rebars (bar_diameter, bars_per_layer or spacing, steel: B500B | B500C | {E, f_y, f_u, eps_u})");
@@ -770,20 +802,32 @@ Scenario read(const Node& root, const std::string& text, const ScenarioOptions& 
       mats.fail("no material for division `" + division + "`; give `materials." + division + "` or `materials.concrete`");
     model.materials.push_back(material_named(key));
     sc.material_names.push_back(key);
-    if (bars.built && division == "rebar") {
-      // The concrete with a bar in it (solver/laws/steel_bar.hpp): the steel area of one bar line in
-      // the slice, the grade's law, and the steel's extra mass over the concrete it displaces,
-      // (ρ_s − ρ_c)·A_s per metre of bar, spread over the rebar disc (bulk density: × φ).
-      solver::Material& m = model.materials.back();
-      const SteelGrade& g = bars.steel;
-      m.bar_area = bars.area_per_layer();
-      m.bar_inertia = bars.bars_in_slice() * 3.141592653589793 * std::pow(bars.bar_diameter, 4) / 64.0;
+    // The concrete with a bar in it (solver/laws/steel_bar.hpp): the steel area of one bar line in
+    // the slice, the grade's law, and the steel's extra mass over the concrete it displaces,
+    // (ρ_s − ρ_c)·A_s per metre of bar, spread over the rebar disc (bulk density: × φ).
+    const auto put_bars = [&](solver::Material& m, double count, double diameter, const SteelGrade& g) {
+      m.bar_area = count * 0.25 * 3.141592653589793 * diameter * diameter;
+      m.bar_inertia = count * 3.141592653589793 * std::pow(diameter, 4) / 64.0;
       m.bar_modulus = g.modulus;
       m.bar_yield = g.yield;
       m.bar_rupture_strain = g.rupture_strain;
       m.bar_hardening = (g.ultimate - g.yield) / (g.rupture_strain - g.yield / g.modulus);
       const double r = 0.5 * bars.link;
       m.density += m.packing_fraction * (steel_density - m.density) * m.bar_area * bars.link / (3.141592653589793 * r * r * t);
+    };
+    if (bars.built && division == "stirrup") {
+      put_bars(model.materials.back(), bars.stirrups_per_line(), bars.stirrup_diameter, bars.stirrup_steel);
+      sc.material_names.back() += " with stirrups";
+      sc.facts.push_back(fmt::format("stirrups: {:g} legs of Ø{:g} mm {} every {:g} mm (transverse ratio {:.3f} % of {:g} m × "
+                                     "the spacing), built as a line of rebar discs every {:g} mm with {:.0f} mm² of steel",
+                                     bars.stirrup_legs, bars.stirrup_diameter * 1e3, bars.stirrup_steel.name,
+                                     bars.stirrup_spacing * 1e3, 100.0 * bars.stirrup_ratio(), bars.thickness,
+                                     bars.stirrup_lines * 1e3, model.materials.back().bar_area * 1e6));
+    }
+    if (bars.built && division == "rebar") {
+      solver::Material& m = model.materials.back();
+      const SteelGrade& g = bars.steel;
+      put_bars(m, bars.bars_in_slice(), bars.bar_diameter, g);
       sc.material_names.back() += " with bars";
       char line[320];
       std::snprintf(line, sizeof line,

@@ -82,9 +82,9 @@ void draw_springs(cairo_t* cr, const RunFile& run, const FrameData& d, const Vie
   const auto& bi = run.bond_i();
   const auto& bj = run.bond_j();
   const auto& p = d.position;
-  // Reinforcement (divisions named rebar...) in bold, as the paper's Fig. 9 draws it.
+  // Reinforcement (divisions named rebar... or stirrup...) in bold, as the paper's Fig. 9 draws it.
   std::vector<uint8_t> bold(run.division_count(), 0);
-  for (std::size_t k = 0; k < run.division_count(); ++k) bold[k] = run.division_names()[k].rfind("rebar", 0) == 0;
+  for (std::size_t k = 0; k < run.division_count(); ++k) bold[k] = run.division_names()[k].rfind("rebar", 0) == 0 || run.division_names()[k].rfind("stirrup", 0) == 0;
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   for (uint8_t pass : {uint8_t{0}, uint8_t{1}}) {
     bool any = false;

@@ -199,7 +199,7 @@ std::string stage_grid(const RunReport& r) {
     o << "<p><b>" << panel_title(p) << "</b>";
     if (p == Panel::springs)
       o << " &nbsp; " << swatch(intact_colour) << "intact " << swatch(tension_colour) << "cracked by tension "
-        << swatch(shear_colour) << "cracked by shear; reinforcement (divisions named rebar...) bold black";
+        << swatch(shear_colour) << "cracked by shear; reinforcement (divisions named rebar... or stirrup...) bold black";
     if (p == Panel::velocity)
       o << " &nbsp; disc colour: speed <b>relative to the ground</b>, |v &minus; v<sub>ground</sub>|, where "
            "v<sub>ground</sub> is the mean velocity of the ground supports in that frame (absolute |v| when the run "

@@ -39,11 +39,14 @@ PairTable make_pair_table(const std::vector<Material>& materials, const std::vec
       p.compression_peak_strain = a_weaker ? ma.compression_peak_strain : mb.compression_peak_strain;
       p.compression_shape = a_weaker ? ma.compression_shape : mb.compression_shape;
       // A bar runs between two discs of its own division (or into the ground that anchors it):
-      // a joint between a bar's division and plain concrete has none (min of the areas).
-      p.bar_area = std::min(ma.bar_area, mb.bar_area);
-      p.bar_inertia = p.bar_area > 0.0 ? ma.bar_inertia : 0.0;
-      p.bar_modulus = ma.bar_modulus; p.bar_yield = ma.bar_yield; p.bar_hardening = ma.bar_hardening;
-      p.bar_rupture_strain = ma.bar_rupture_strain;
+      // a joint between a bar's division and plain concrete has none (min of the areas). Between
+      // two bar divisions (a stirrup hooked around a longitudinal bar) the thinner steel links
+      // them: the pair takes its area and its law.
+      const Material& mbar = ma.bar_area <= mb.bar_area ? ma : mb;
+      p.bar_area = mbar.bar_area;
+      p.bar_inertia = p.bar_area > 0.0 ? mbar.bar_inertia : 0.0;
+      p.bar_modulus = mbar.bar_modulus; p.bar_yield = mbar.bar_yield; p.bar_hardening = mbar.bar_hardening;
+      p.bar_rupture_strain = mbar.bar_rupture_strain;
       p.bonded = a == b;
       table.rows[static_cast<std::size_t>(a * d + b)] = p;
     }

@@ -4,6 +4,7 @@
 #include "structures/templates.hpp"
 
 #include <algorithm>
+#include <queue>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -14,6 +15,8 @@
 namespace mdem::structures {
 
 namespace {
+
+
 
 constexpr double kRowPitch = 0.86602540378443864676;  // √3/2: row spacing of the lattice per d
 // Largest model a template builds (≈ 20 GB of solver state); more is a typo, refused before building.
@@ -106,7 +109,7 @@ class Builder {
     }
     if (plan_.packing.kind == PackingKind::triangular) {
       lattice();
-      lattice_rebars();
+      rebars_through(true);
     } else {
       random_fill();
     }
@@ -215,28 +218,145 @@ class Builder {
     const Discs fill = random(Region::rectangle(bounds_), sizes, seed_, Keep::centre, floor, bars);
     for (std::size_t i = 0; i < fill.size(); ++i) add_structure_disc(fill.x[i], fill.z[i], fill.radius[i], bounds_.z0);
     for (std::size_t i = 0; i < bars.size(); ++i) a_.add(bars.x[i], bars.z[i], bars.radius[i], bar_div_[i]);
+    rebars_through(false);
   }
 
-  // Triangular packing: the lattice discs the line passes through become rebar discs. The
-  // line is sampled at d/8; each sample takes its nearest disc if that lies within d/2 of the
-  // line, so the bar is a chain of touching lattice neighbours.
-  void lattice_rebars() {
+  // The cheapest chain of free discs (not `laid`) from p0 to p1 through neighbours with a gap of
+  // at most reach·(r_i + r_j) − r_i − r_j, each within `band` of the segment (Dijkstra). It starts
+  // at a disc that touches (within reach) a laid disc near p0, or at `from`, or at the free disc
+  // nearest p0, and ends at one that touches a laid disc near p1 (else at the free disc nearest
+  // p1). A link costs its length, twice its run across the segment, four times its gap, and its
+  // end's distance from the segment: touching links along the line, near it.
+  std::vector<int32_t> chain(Point p0, Point p1, const std::vector<bool>& laid, const CellGrid& grid, double band,
+                             double reach, int32_t from) const {
+    const double len = std::hypot(p1.x - p0.x, p1.z - p0.z);
+    if (!(len > 0.0)) return {};
+    const double ux = (p1.x - p0.x) / len, uz = (p1.z - p0.z) / len;
+    const auto along_of = [&](std::size_t i) { return (a_.x[i] - p0.x) * ux + (a_.z[i] - p0.z) * uz; };
+    const auto off_of = [&](std::size_t i) { return std::abs(-(a_.x[i] - p0.x) * uz + (a_.z[i] - p0.z) * ux); };
+    const auto touches = [&](std::size_t i, std::size_t j) {
+      return std::hypot(a_.x[j] - a_.x[i], a_.z[j] - a_.z[i]) <= reach * (a_.radius[i] + a_.radius[j]);
+    };
+    const auto usable = [&](std::size_t i) {
+      const double s = along_of(i);
+      return !laid[i] && off_of(i) <= band && s >= -band && s <= len + band;
+    };
+    // The discs that hook onto a laid disc (a bar) within `band` of an end point.
+    const auto hooks = [&](Point p) {
+      std::vector<int32_t> out;
+      grid.for_each_near(p.x, p.z, [&](int32_t b) {
+        const auto bb = static_cast<std::size_t>(b);
+        if (!laid[bb] || std::hypot(a_.x[bb] - p.x, a_.z[bb] - p.z) > band) return;
+        grid.for_each_near(a_.x[bb], a_.z[bb], [&](int32_t c) {
+          const auto cc = static_cast<std::size_t>(c);
+          if (usable(cc) && touches(bb, cc) && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+        });
+      });
+      if (out.empty()) {
+        int32_t best = -1;
+        double best_d = INFINITY;
+        grid.for_each_near(p.x, p.z, [&](int32_t c) {
+          const double dd = std::hypot(a_.x[static_cast<std::size_t>(c)] - p.x, a_.z[static_cast<std::size_t>(c)] - p.z);
+          if (usable(static_cast<std::size_t>(c)) && (dd < best_d || (dd == best_d && c < best))) { best_d = dd; best = c; }
+        });
+        if (best >= 0) out.push_back(best);
+      }
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    const std::vector<int32_t> starts = from >= 0 ? std::vector<int32_t>{from} : hooks(p0), ends = hooks(p1);
+    if (starts.empty() || ends.empty()) return {};
+    std::vector<double> cost(a_.size(), INFINITY);
+    std::vector<int32_t> back(a_.size(), -1);
+    using Item = std::pair<double, int32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (int32_t s0 : starts) {
+      cost[static_cast<std::size_t>(s0)] = off_of(static_cast<std::size_t>(s0));
+      queue.push({cost[static_cast<std::size_t>(s0)], s0});
+    }
+    int32_t reached = -1;
+    while (!queue.empty()) {
+      const auto [c, at] = queue.top();
+      queue.pop();
+      const auto i = static_cast<std::size_t>(at);
+      if (c > cost[i]) continue;
+      if (std::binary_search(ends.begin(), ends.end(), at)) { reached = at; break; }
+      grid.for_each_near(a_.x[i], a_.z[i], [&](int32_t jj) {
+        const auto j = static_cast<std::size_t>(jj);
+        if (j == i || (!usable(j) && static_cast<int32_t>(j) != from) || !touches(i, j)) return;
+        const double dx = a_.x[j] - a_.x[i], dz = a_.z[j] - a_.z[i];
+        const double link = std::hypot(dx, dz);
+        const double step = link + 2.0 * std::abs(-dx * uz + dz * ux) + off_of(j) + 4.0 * (link - a_.radius[i] - a_.radius[j]);
+        if (c + step < cost[j]) {
+          cost[j] = c + step;
+          back[j] = at;
+          queue.push({cost[j], jj});
+        }
+      });
+    }
+    std::vector<int32_t> path;
+    for (int32_t at = reached; at >= 0; at = back[static_cast<std::size_t>(at)]) path.push_back(at);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // The packing's discs along a line become its bar discs: every line in a triangular packing,
+  // and the lines marked `through` (stirrups) in a random one. A disc already a bar's (laid
+  // touching, or an earlier line's) stays that bar's.
+  //
+  // Lattice: the line is sampled at d/8; each sample takes its nearest disc if that lies within
+  // d/2 of the line, so the bar is a chain of touching lattice neighbours.
+  //
+  // Random: each segment is the cheapest chain of neighbours (gap ≤ 50% of the two radii: the
+  // bonding range α = 1.5 of the bundled random materials) within the largest diameter of it, from a disc that
+  // hooks onto the bar at its start to one that hooks onto the bar at its end (chain()): long,
+  // nearly aligned links, not every disc the line touches (two discs side by side would put
+  // steel across the line).
+  void rebars_through(bool all) {
     if (plan_.rebars.empty()) return;
-    const double d = plan_.packing.diameter, r = 0.5 * d;
-    CellGrid grid(bounds_.x0, bounds_.z0, bounds_.x1, bounds_.z1, d);
+    const bool lattice = plan_.packing.kind == PackingKind::triangular;
+    const double d = lattice ? plan_.packing.diameter : plan_.packing.sizes.largest(), reach = 1.5;
+    CellGrid grid(bounds_.x0, bounds_.z0, bounds_.x1, bounds_.z1, lattice ? d : reach * d);
     for (std::size_t i = 0; i < a_.size(); ++i) grid.insert(static_cast<int32_t>(i), a_.x[i], a_.z[i]);
+    std::vector<bool> laid(a_.size(), false);
+    for (std::size_t i = 0; i < a_.size(); ++i)
+      laid[i] = std::find(rebar_div_.begin(), rebar_div_.end(), a_.division[i]) != rebar_div_.end();
     for (std::size_t k = 0; k < plan_.rebars.size(); ++k) {
+      if (!all && !plan_.rebars[k].through) continue;
       const std::vector<Point>& line = plan_.rebars[k].points;
-      for (const Point& p : along(line, d / 8.0)) {
+      std::vector<int32_t> mine;
+      const auto nearest = [&](Point p) {
         int32_t best = -1;
         double best_d2 = INFINITY;
         grid.for_each_near(p.x, p.z, [&](int32_t i) {
           const double d2 = (a_.x[i] - p.x) * (a_.x[i] - p.x) + (a_.z[i] - p.z) * (a_.z[i] - p.z);
+          if (!lattice && laid[static_cast<std::size_t>(i)]) return;
           if (d2 < best_d2 || (d2 == best_d2 && i < best)) { best_d2 = d2; best = i; }
         });
-        if (best >= 0 && polyline_distance({a_.x[best], a_.z[best]}, line) <= r * (1.0 + 1e-9))
-          a_.division[best] = rebar_div_[k];
+        return best;
+      };
+      if (lattice) {
+        for (const Point& p : along(line, d / 8.0)) {
+          const int32_t best = nearest(p);
+          if (best < 0 || laid[static_cast<std::size_t>(best)]) continue;
+          const auto b = static_cast<std::size_t>(best);
+          if (polyline_distance({a_.x[b], a_.z[b]}, line) <= a_.radius[b] * (1.0 + 1e-9)) {
+            a_.division[b] = rebar_div_[k];
+            mine.push_back(best);
+          }
+        }
+      } else {
+        for (std::size_t g = 0; g + 1 < line.size(); ++g) {
+          const std::vector<int32_t> path = chain(line[g], line[g + 1], laid, grid, d, reach, mine.empty() ? -1 : mine.back());
+          for (int32_t i : path) {
+            if (!mine.empty() && mine.back() == i) continue;
+            mine.push_back(i);
+            laid[static_cast<std::size_t>(i)] = true;
+          }
+        }
+        for (int32_t i : mine) a_.division[static_cast<std::size_t>(i)] = rebar_div_[k];
       }
+      for (int32_t i : mine) laid[static_cast<std::size_t>(i)] = true;
     }
   }
 
@@ -256,6 +376,7 @@ class Builder {
     Discs taken = bottom_;  // what a new bar disc must not overlap
     for (std::size_t i = 0; i < taken.size(); ++i) grid.insert(static_cast<int32_t>(i), taken.x[i], taken.z[i]);
     for (std::size_t k = 0; k < plan_.rebars.size(); ++k) {
+      if (plan_.rebars[k].through) continue;  // made of the packing's discs (rebars_through)
       const double rb = 0.5 * (plan_.rebars[k].diameter > 0.0 ? plan_.rebars[k].diameter : sizes.mean());
       for (const Point& p : along(plan_.rebars[k].points, 2.0 * rb)) {
         bool clear = shape_at(plan_.shapes, p, 1e-9 * rb) >= 0;  // as in the lattice: inside a member
@@ -496,6 +617,22 @@ Assembly make_rc_pier(const RcPierSpec& spec, uint64_t seed) {
     plan.rebars.push_back({{{x, z_first}, {x, z_last}}, "rebar", rb.diameter});
   }
   plan.joints = {{"concrete", "rebar", JointKind::bonded}, {"ground", "concrete", JointKind::bonded}};
+  if (rb.stirrup_lines > 0.0) {
+    if (rb.count < 2) throw InputError("structure.stirrups: expected at least 2 bar lines (rebars.count) for the stirrups to hook around");
+    // After the bars, so that a stirrup stops at the bar discs it meets; made of the packing's
+    // discs the line passes through, as a lattice bar is (rebars_through), so that the concrete
+    // between two lines is packed as densely as elsewhere.
+    for (double z = 0.5 * rb.stirrup_lines; z < spec.height - db; z += rb.stirrup_lines) {
+      // In a lattice, along the nearest row of discs (a straight chain, not a zigzag between rows).
+      const double h = db * kRowPitch, zr = lattice ? 0.5 * db + std::round((z - 0.5 * db) / h) * h : z;
+      plan.rebars.push_back({{{rb.cover, zr}, {spec.width - rb.cover, zr}}, "stirrup", 0.0, true});
+    }
+    if (plan.rebars.back().division != "stirrup")
+      throw InputError("structure.stirrups: expected at least one stirrup line below the top, got lines every " +
+                       num(rb.stirrup_lines) + " m in a pier " + num(spec.height) + " m high");
+    plan.joints.push_back({"stirrup", "concrete", JointKind::bonded});
+    plan.joints.push_back({"stirrup", "rebar", JointKind::bonded});
+  }
   if (rb.anchored) plan.joints.push_back({"ground", "rebar", JointKind::bonded});
   return build_on_ground(std::move(plan), spec, seed);
 }

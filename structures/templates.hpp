@@ -123,6 +123,10 @@ struct PierRebars {
   RebarLength length = RebarLength::full;
   double diameter = 0.0;       // [m] rebar disc diameter in a random packing; 0: the mean size
   bool anchored = true;        // bars bonded to the ground (anchorage in the foundation)
+  // Stirrups: horizontal lines of rebar discs (division "stirrup") from the first bar line to the
+  // last, every `stirrup_lines` metres from half that above the base (0: none). A stirrup line
+  // stops at the bar discs it meets and is bonded to them (the hoop hooks around the bars).
+  double stirrup_lines = 0.0;  // [m]
 };
 
 // RC pier (paper §4(4), Figs. 9 and 10): division "concrete" with vertical bars, division
@@ -151,6 +155,8 @@ struct RebarLine {
   std::vector<Point> points;
   std::string division = "rebar";
   double diameter = 0.0;  // [m] random packing only; 0: the mean size
+  bool through = false;   // random packing: the packing's discs the line passes through become
+                          // its bar discs (as in a lattice), instead of discs laid along it
 };
 struct JointRule {
   std::string a, b;

@@ -52,6 +52,9 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   PaperScenarios.Fig4PeaksAtItsMaterialsCalibratedStrength
   # The validation pier pushed to 1 % drift, 0.5 M steps of 300 discs: 13 s in Release.
   Pushover.PeakForceOfThePierMatchesSectionAnalysis
+  # The ρ 2 % pier with stirrups to 1 % drift and without to 0.5 %: about 2.8 s of simulated time
+  # for 300 discs, ~35 s in Release.
+  Pushover.StirrupsLetAHeavilyReinforcedPierReachItsFlexuralStrength
   # On-the-fly calibrations of a tiny mix through `mdem run` (two; one killed and resumed):
   # 4 s and 2.5 s in Release; not timed sanitized, where CalibrateCommand.WritesMaterialAndCurves
   # takes 11 times as long.

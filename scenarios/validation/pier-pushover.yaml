@@ -12,6 +12,9 @@ structure:
   thickness: 0.5 m
   packing: {diameter: 100 mm}
   rebars: {length: long, count: 2, cover: 75 mm, bar_diameter: 20 mm, bars_per_layer: 3.979, steel: B500B}
+  # Stirrups so that flexure governs in all four cases (capacity design for the strongest, M_n/H
+  # = 1183 kN: A_sw/s = V/(f_y·0.9·d) = 284 mm² per 100 mm): 2 legs of Ø14 every 100 mm.
+  stirrups: {bar_diameter: 14 mm, legs: 2, spacing: 100 mm, steel: B500B}
 materials:
   concrete: ../../materials/c30.material.yaml
 load:

@@ -73,6 +73,67 @@ TEST(Pushover, PeakForceOfThePierMatchesSectionAnalysis) {
   EXPECT_LT(worst_lag, 1.5e-3);
 }
 
+namespace {
+
+struct PushResult {
+  double peak = 0.0, peak_drift = 0.0, base_n = 0.0, height = 0.0;
+};
+
+// The pier with `bars` in place of the scenario's rebars (and without its stirrups when
+// `stirrups` is false), pushed to `drift_pct`; the peak lateral force while the kinetic energy
+// stays below 1 kJ (quasi-static, as in bench/pushover_validation.cpp).
+PushResult push(double drift_pct, const std::string& bars, double axial_kn, bool stirrups) {
+  std::string text = shortened(drift_pct);
+  const std::string from = "bar_diameter: 20 mm, bars_per_layer: 3.979", load = "axial_load: 677 kN";
+  text.replace(text.find(from), from.size(), bars);
+  text.replace(text.find(load), load.size(), "axial_load: " + std::to_string(axial_kn) + " kN");
+  if (!stirrups) {
+    const auto at = text.find("  stirrups:");
+    text.erase(at, text.find('\n', at) + 1 - at);
+  }
+  app::Scenario sc = app::load_scenario_text(text, kScenario);
+  sc.model.settings.threads = 1;
+  solver::Simulation sim(std::move(sc.model));
+  PushResult r;
+  r.height = sim.actuator_height();
+  const auto every = static_cast<int64_t>(2e-3 / sim.dt());
+  while (sim.time() < sim.model().settings.duration && sim.step()) {
+    if (sim.steps() % every != 0) continue;
+    const solver::Observables o = sim.observe();
+    if (sim.time() < 0.29) r.base_n = o.base_vertical;
+    if (sim.time() < 0.3) continue;
+    if (o.kinetic_energy > 1000.0) break;
+    if (o.actuator_force > r.peak) {
+      r.peak = o.actuator_force;
+      r.peak_drift = o.actuator_displacement / r.height;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// Stirrups make a heavily reinforced pier (ρ_l 2 %, N = 0.05·f_c·b·h, the third section-analysis
+// case) fail in flexure: with the scenario's 2 legs of Ø14 every 100 mm (built as a line every
+// 200 mm) it reaches M_n/H = 897 kN within 15 % by 1 % drift (measured 0.97 by 0.8 % drift, 1.035
+// at its peak at 2.4 %: docs/validation.md). Without them a diagonal crack from the tension bar
+// to the compression toe opens at 0.12 % drift and the force falls from ~300 kN (measured 0.33 of
+// M_n/H): the shear strength of a member without shear reinforcement, well below its flexural
+// strength, as EC2 6.2.2's V_Rd,c (≈ 0.5 MN here with mean strengths) says it must be.
+TEST(Pushover, StirrupsLetAHeavilyReinforcedPierReachItsFlexuralStrength) {
+  const std::string bars = "bar_diameter: 25 mm, bars_per_layer: 10.19";  // 5002 mm² per layer
+  const double axial = 0.05 * 30.43e6 * 0.5 * 1.0 / 1e3 - 81.0;           // less the deck and the pier above the base
+  const PushResult with = push(1.0, bars, axial, true), without = push(0.5, bars, axial, false);
+  validation::RectSection section{1.0, 0.5, {{0.075, 5.002e-3}, {0.925, 5.002e-3}}};
+  validation::Concrete concrete;
+  concrete.fc = 30.43e6;
+  const double vn = validation::nominal_strength(section, concrete, validation::SteelGrade{}, with.base_n).moment / with.height;
+  std::printf("rho 2%%: M_n/H %.1f kN; with stirrups %.1f kN at %.2f %% drift; without %.1f kN at %.2f %%\n", vn / 1e3,
+              with.peak / 1e3, 100 * with.peak_drift, without.peak / 1e3, 100 * without.peak_drift);
+  EXPECT_NEAR(with.peak / vn, 1.0, 0.15);
+  EXPECT_LT(without.peak / vn, 0.5);
+}
+
 // A cyclic history (FEMA 461's shape): each amplitude `repeat` times, +a then −a, triangular at the
 // given speed, back to 0 at the end; the drift is over the height of the cap's centre of mass, the
 // height the solver reports (/meta actuator_height). And `drift` with `cycles` is a located error.
@@ -91,7 +152,9 @@ TEST(Pushover, CyclicHistoryIsTriangularAtConstantSpeed) {
   ASSERT_EQ(u.size(), expected.size());
   for (std::size_t k = 0; k < u.size(); ++k) {
     EXPECT_NEAR(u[k], expected[k] * h, 1e-12) << k;
-    if (k >= 2) EXPECT_NEAR(t[k] - t[k - 1], std::abs(u[k] - u[k - 1]) / 0.04, 1e-12) << k;
+    if (k >= 2) {
+      EXPECT_NEAR(t[k] - t[k - 1], std::abs(u[k] - u[k - 1]) / 0.04, 1e-12) << k;
+    }
   }
   EXPECT_DOUBLE_EQ(t[1], 0.3);
 

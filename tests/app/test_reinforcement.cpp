@@ -105,6 +105,46 @@ TEST(Reinforcement, BarsByDiameterAndCountBecomeTheSteelArea) {
   EXPECT_EQ(sim.pair_table().at(concrete, concrete).bar_area, 0.0);
 }
 
+// Stirrups by diameter, legs and spacing: the stirrup division's steel is that of the
+// s_line/s stirrups one line stands for (2 legs of Ø10 every 100 mm, lines every 200 mm at 100 mm
+// discs: 4 × 78.54 mm²), in the grade given; a stirrup–bar pair takes the stirrup's steel (the
+// hoop hooks around the bar), a stirrup–concrete pair none; the run states ρ_w. A stirrup spec
+// without two bar lines to hook around, or with no leg, is a located error.
+TEST(Reinforcement, StirrupsByDiameterLegsAndSpacingBecomeTheirLinesSteel) {
+  const std::string with = kBars + ",\n            stirrups: {bar_diameter: 10 mm, legs: 2, spacing: 100 mm, steel: B500C}";
+  app::Scenario sc = app::load_scenario_text(pier(with, "{gravity: on}"), "p.yaml");
+  ASSERT_EQ(sc.facts.size(), 2u);
+  EXPECT_NE(sc.facts[1].find("transverse ratio 0.314 %"), std::string::npos) << sc.facts[1];  // 157 mm² / (500 × 100 mm)
+  EXPECT_NE(sc.facts[1].find("every 200 mm"), std::string::npos) << sc.facts[1];
+  solver::Simulation sim(std::move(sc.model));
+  const int rebar = division(sim, "rebar"), concrete = division(sim, "concrete"), stirrup = division(sim, "stirrup");
+  ASSERT_GE(stirrup, 0);
+  const double line = 4.0 * 0.25 * std::numbers::pi * 0.010 * 0.010;
+  const solver::PairParams& st = sim.pair_table().at(stirrup, stirrup);
+  EXPECT_NEAR(st.bar_area, line, 1e-12);
+  EXPECT_NEAR(st.bar_inertia, 4.0 * std::numbers::pi * std::pow(0.010, 4) / 64.0, 1e-18);
+  EXPECT_NEAR(st.bar_hardening, (1.15 * 500e6 - 500e6) / (0.075 - 0.0025), 1e-3);  // B500C
+  for (const solver::PairParams* p : {&sim.pair_table().at(stirrup, rebar), &sim.pair_table().at(rebar, stirrup)}) {
+    EXPECT_NEAR(p->bar_area, line, 1e-12);
+    EXPECT_NEAR(p->bar_hardening, st.bar_hardening, 1e-6);
+  }
+  EXPECT_EQ(sim.pair_table().at(stirrup, concrete).bar_area, 0.0);
+  EXPECT_NEAR(sim.pair_table().at(rebar, rebar).bar_area, 4.0 * std::numbers::pi * 0.0125 * 0.0125, 1e-12);
+
+  for (const auto& [bad, key] : std::vector<std::pair<std::string, std::string>>{
+           {"{count: 1, bar_diameter: 25 mm}, stirrups: {spacing: 100 mm}", "p.yaml:3:"},
+           {"{count: 2, bar_diameter: 25 mm}, stirrups: {legs: 0}", "p.yaml:3:"},
+           {"{count: 2, bar_diameter: 25 mm}, stirrups: {spacing: 1.5 m}", "p.yaml:3:"}}) {
+    try {
+      app::load_scenario_text(pier(bad, "{gravity: on}"), "p.yaml");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("stirrups"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A steel material for the bars is refused at its line: the bars' steel is structure.rebars.
 TEST(Reinforcement, SteelMaterialFileForBarsIsALocatedError) {
   try {

@@ -325,6 +325,79 @@ TEST(RcPier, RandomPackingGrowsAroundTheRebars) {
   std::printf("random pier: %d of %zu bar discs have concrete on both sides\n", both, bars.size());
 }
 
+// Stirrups are lines of the packing's own discs, so the packing is the one without stirrups disc
+// for disc, only relabelled; each line runs from one bar line to the other as a chain of
+// neighbours within the bonding range (α = 1.5 in the bundled materials), and stops at the bar
+// discs, which stay the bars'. Random (67–134 mm) and lattice (50 mm) packings.
+TEST(RcPier, StirrupsAreLinesOfThePackingsDiscsBetweenTheBars) {
+  for (const bool random : {true, false}) {
+    ms::RcPierSpec plain;
+    plain.packing = random ? ms::PackingSpec::random_sizes(0.067, 0.134) : ms::PackingSpec::triangular_lattice(0.05);
+    ms::RcPierSpec spec = plain;
+    spec.rebars.stirrup_lines = 0.3;
+    const Assembly a = ms::make_rc_pier(spec, 3), b = ms::make_rc_pier(plain, 3);
+    ASSERT_EQ(a.size(), b.size());
+    const int32_t stirrup = div_of(a, "stirrup"), rebar = div_of(a, "rebar");
+    ASSERT_GE(stirrup, 0);
+    EXPECT_EQ(members(a, "rebar"), members(b, "rebar"));  // the bars keep every disc
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a.x[i], b.x[i]);
+      EXPECT_EQ(a.z[i], b.z[i]);
+      if (a.division[i] != stirrup) {
+        EXPECT_EQ(a.division_names[a.division[i]], b.division_names[b.division[i]]) << i;
+      }
+    }
+    EXPECT_TRUE(joints(a).count("concrete|stirrup:bonded") && joints(a).count("rebar|stirrup:bonded"));
+    // Lines at 0.15, 0.45, … 2.85 m: below the top less one disc.
+    const int lines = 10;
+    std::vector<std::vector<std::size_t>> line(lines);
+    for (std::size_t i : members(a, "stirrup")) {
+      const int k = static_cast<int>(std::lround((a.z[i] - 0.15) / 0.3));
+      ASSERT_TRUE(k >= 0 && k < lines) << a.z[i];
+      // Random: within the largest diameter of the line; lattice: on the row nearest it (rows
+      // √3/2·d apart, so within d·√3/4).
+      EXPECT_LE(std::abs(a.z[i] - (0.15 + 0.3 * k)), (random ? 0.134 : 0.05 * std::sqrt(3.0) / 4.0) * (1 + 1e-9))
+          << (random ? "random" : "lattice");
+      EXPECT_GT(a.x[i], 0.075);
+      EXPECT_LT(a.x[i], 0.925);
+      line[static_cast<std::size_t>(k)].push_back(i);
+    }
+    const double alpha = 1.5;
+    double cos2 = 0.0;  // mean cos² of the links' angle to the line: the share of a link's
+    int links = 0;      // axial stiffness that acts along the stirrup
+    for (int k = 0; k < lines; ++k) {
+      auto& l = line[static_cast<std::size_t>(k)];
+      ASSERT_GE(l.size(), 3u) << "line " << k;
+      std::sort(l.begin(), l.end(), [&](std::size_t p, std::size_t q) { return a.x[p] < a.x[q]; });
+      auto near = [&](std::size_t p, std::size_t q) {
+        return std::hypot(a.x[p] - a.x[q], a.z[p] - a.z[q]) < alpha * (a.radius[p] + a.radius[q]);
+      };
+      for (std::size_t m = 1; m < l.size(); ++m) {
+        EXPECT_TRUE(near(l[m - 1], l[m])) << "line " << k << " breaks at x = " << a.x[l[m]];
+        const double dx = a.x[l[m]] - a.x[l[m - 1]], dz = a.z[l[m]] - a.z[l[m - 1]];
+        cos2 += dx * dx / (dx * dx + dz * dz);
+        ++links;
+      }
+      // Each end reaches a bar disc (the hoop hooks around the bar).
+      for (std::size_t end : {l.front(), l.back()}) {
+        bool hooked = false;
+        for (std::size_t j = 0; j < a.size(); ++j) hooked = hooked || (a.division[j] == rebar && near(end, j));
+        EXPECT_TRUE(hooked) << (random ? "random" : "lattice") << " line " << k << " end at x = " << a.x[end];
+      }
+    }
+    cos2 /= links;
+    std::printf("%s: %zu stirrup discs, mean cos² of a link to its line %.3f\n", random ? "random" : "lattice",
+                members(a, "stirrup").size(), cos2);
+    // A lattice row is straight; a random chain zigzags a little (measured 0.880: a mean angle of
+    // about 20°).
+    EXPECT_GT(cos2, random ? 0.75 : 1.0 - 1e-12) << (random ? "random" : "lattice");
+  }
+  ms::RcPierSpec one;
+  one.rebars.count = 1;
+  one.rebars.stirrup_lines = 0.3;
+  EXPECT_THROW(ms::make_rc_pier(one, 1), mdem::InputError);
+}
+
 TEST(RcPier, RebarLengthWords) {
   EXPECT_EQ(ms::rebar_length_from("long"), ms::RebarLength::full);
   EXPECT_EQ(ms::rebar_length_from("short"), ms::RebarLength::half);
