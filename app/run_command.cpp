@@ -304,6 +304,11 @@ int run_command_logged(const RunArgs& args, RunLog& log) {
             << "  step loop " << out.step_loop_seconds << " s: " << rate / 1e6 << " M particle-steps/s, "
             << rate * sim.mean_interactions() / n / 1e6 << " M interaction-steps/s\n";
   if (opt.adapt_threads > 1) std::cout << "  threads: " << out.thread_history << "\n";
+  if (!sim.lost_discs().empty()) {
+    const solver::LostDisc& first = sim.lost_discs().front();
+    std::cout << "  " << sim.lost_discs().size() << " disc(s) fell or were flung off the model (left its bounds) and were "
+              << "frozen where found, the first at t = " << first.time << " s (/meta/lost_discs in run.h5)\n";
+  }
   if (out.output_failed) {
     std::cerr << "mdem: " << out.status << "\n  " << out.written << " is incomplete and may be damaged.\n";
     if (out.resumable)

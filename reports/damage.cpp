@@ -64,6 +64,7 @@ RunSummary summarize(const RunFile& run) {
   s.particles = run.particle_count();
   s.bonds = run.bond_count();
   s.frames = run.frame_count();
+  s.lost_discs = run.meta().lost.size();
   if (!run.frame_times().empty()) s.time_reached = run.frame_times().back();
   if (!run.series_time().empty()) s.time_reached = std::max(s.time_reached, run.series_time().back());
 

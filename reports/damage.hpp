@@ -69,6 +69,7 @@ struct RunSummary {
   double dt = 0, end_time = 0, time_reached = 0;
   std::size_t particles = 0, bonds = 0, frames = 0;
   std::size_t cracks_tension = 0, cracks_shear = 0;
+  std::size_t lost_discs = 0;  // /meta/lost_discs: fell or were flung off the model, frozen
   double damage_index = 0, area = 0, crack_density = 0;
   double structure_height = 0, structure_width = 0;  // m, free discs at t=0
   std::optional<double> max_drift, residual_drift;   // absent without /series/top_displacement

@@ -37,6 +37,7 @@ RunReport build_run(const RunFile& run, const fs::path& outdir, const std::strin
     r.notes.push_back("The run is incomplete (status: " + run.meta().status + ").");
   for (const std::string& w : run.meta().warnings) r.notes.push_back("The run warned: " + w);
   for (const std::string& f : run.meta().facts) r.notes.push_back("The model: " + f);
+  for (const std::string& l : run.meta().lost) r.notes.push_back("Lost: " + l);
 
   r.view = make_view(run);
   std::vector<FrameData> frames;

@@ -141,6 +141,7 @@ RunFile::RunFile(const std::string& path) : impl_(std::make_unique<Impl>()), pat
   }
   if (im.exists("/meta/warnings")) meta_.warnings = im.read_strings("/meta/warnings");
   if (im.exists("/meta/facts")) meta_.facts = im.read_strings("/meta/facts");
+  if (im.exists("/meta/lost_discs")) meta_.lost = im.read_strings("/meta/lost_discs");
   radius_ = im.read_all<double>("/particles/radius");
   const hsize_t N = radius_.size();
   if (im.dims("/particles/radius").size() != 1) im.fail("/particles/radius must be one-dimensional");

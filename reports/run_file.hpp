@@ -22,6 +22,7 @@ struct RunMeta {
   bool has_complete = false;
   std::vector<std::string> warnings;
   std::vector<std::string> facts;     // /meta/facts: what the input built (reinforcement, cap)
+  std::vector<std::string> lost;      // /meta/lost_discs: discs that fell off the model, frozen
   double actuator_height = 0;         // m, /meta actuator_height: where a pushover's actuator acts; 0 without one
 };
 

@@ -22,6 +22,7 @@ Json run_json(const RunSummary& s, bool with_schema) {
   j["bonds"] = s.bonds;
   j["frames"] = s.frames;
   j["cracks"] = {{"tension", s.cracks_tension}, {"shear", s.cracks_shear}, {"total", s.cracks_tension + s.cracks_shear}};
+  j["lost_discs"] = s.lost_discs;
   j["damage_index"] = s.damage_index;
   j["area"] = s.area;
   j["crack_density"] = s.crack_density;

@@ -35,7 +35,7 @@ namespace {
 // 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results;
 // 4: the checksum is XXH3-64 (was FNV-1a); 5: the pore-springs' softening ξ; 6: the bars' plastic
 // strain and rupture.
-constexpr int64_t kFormat = 6;
+constexpr int64_t kFormat = 7;
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 
@@ -89,6 +89,8 @@ struct Arrays {
   std::vector<int32_t> crack_bond, crack_i, crack_j;
   std::vector<uint8_t> crack_cause;
   std::vector<int64_t> division_cracks, rows;
+  std::vector<double> lost_time, lost_x, lost_z;  // Simulation::lost_discs()
+  std::vector<int32_t> lost_disc;
 
   template <typename F>
   void visit(F&& f) {
@@ -100,6 +102,7 @@ struct Arrays {
     f("contact_params", contact_params);
     f("crack_time", crack_time); f("crack_x", crack_x); f("crack_z", crack_z); f("crack_bond", crack_bond); f("crack_i", crack_i); f("crack_j", crack_j);
     f("crack_cause", crack_cause); f("division_cracks", division_cracks); f("rows", rows);
+    f("lost_time", lost_time); f("lost_disc", lost_disc); f("lost_x", lost_x); f("lost_z", lost_z);
   }
 };
 
@@ -157,6 +160,9 @@ Loaded load(const h5::File& f) {
        L.a.division_cracks.size() == 2 * static_cast<std::size_t>(L.s.divisions) &&
        L.a.rows.size() == L.row_names.size() && L.s.frame_every > 0 && L.s.series_every > 0 && L.s.steps >= 0;
   ok = ok && L.a.contact_first[0] == 0 && static_cast<std::size_t>(L.a.contact_first[n]) == c;
+  ok = ok && L.a.lost_time.size() == L.a.lost_disc.size() && L.a.lost_x.size() == L.a.lost_disc.size() &&
+       L.a.lost_z.size() == L.a.lost_disc.size();
+  for (int32_t k : L.a.lost_disc) ok = ok && k >= 0 && static_cast<std::size_t>(k) < n;
   for (std::size_t i = 0; ok && i < n; ++i) {
     ok = L.a.contact_first[i] <= L.a.contact_first[i + 1];
     for (int32_t q = L.a.contact_first[i]; ok && q < L.a.contact_first[i + 1]; ++q) {
@@ -252,6 +258,9 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
     a.crack_i.push_back(e.i); a.crack_j.push_back(e.j);
   }
   for (const auto& dc : im.division_cracks) { a.division_cracks.push_back(dc[0]); a.division_cracks.push_back(dc[1]); }
+  for (const LostDisc& l : im.lost) {
+    a.lost_time.push_back(l.time); a.lost_disc.push_back(l.disc); a.lost_x.push_back(l.x); a.lost_z.push_back(l.z);
+  }
   a.rows = rows;
 
   f.group(kGroup);
@@ -318,6 +327,11 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
     im.cracks.push_back({a.crack_time[k], a.crack_bond[k], a.crack_cause[k], a.crack_x[k], a.crack_z[k], a.crack_i[k], a.crack_j[k]});
   for (std::size_t k = 0; k < im.division_cracks.size(); ++k)
     im.division_cracks[k] = {a.division_cracks[2 * k], a.division_cracks[2 * k + 1]};
+  im.lost.clear();
+  for (std::size_t k = 0; k < a.lost_disc.size(); ++k) {  // frozen where they were lost (Simulation::Impl::lose)
+    im.lost.push_back({a.lost_time[k], a.lost_disc[k], a.lost_x[k], a.lost_z[k]});
+    d.inv_inertia[static_cast<std::size_t>(a.lost_disc[k])] = 0.0;
+  }
   im.time = s.time; im.steps = s.steps; im.rebuilds = s.rebuilds; im.interactions = s.interactions;
   im.cracks_tension = s.cracks_tension; im.cracks_shear = s.cracks_shear;
   im.break_count.store(s.break_count);

@@ -84,6 +84,7 @@ struct DatasetDoc {
 constexpr DatasetDoc kDatasetDocs[] = {
     {"/meta/warnings", "1", "what mdem run warned of at the start, word for word"},
     {"/meta/facts", "1", "what the input built that the arrays do not say (reinforcement, deck cap, record)"},
+    {"/meta/lost_discs", "1", "free discs that left the model's bounds (fell or were flung off), frozen where found; only when there are any"},
     {"/divisions/name", "1", "member names; /particles/division and /bonds/division index into this list"},
     {"/divisions/material", "1", "the material of each division as the scenario names it (key, material name, file)"},
     {"/divisions/properties", "1", "the macroscopic properties of each division's material, as calibrated (E, f'c, f_t, G_f, rho)"},
@@ -686,6 +687,20 @@ void RunWriter::finish(const Simulation& sim, const std::string& status, bool co
   f.attr("/meta", "step_loop_seconds", reproducible_output() ? 0.0 : step_loop_seconds);
   f.attr("/meta", "mean_interactions", sim.mean_interactions());
   f.attr("/meta", "neighbour_rebuilds", static_cast<int64_t>(sim.neighbour_rebuilds()));
+  f.attr("/meta", "lost_discs", static_cast<int64_t>(sim.lost_discs().size()));
+  if (f.exists("/meta/lost_discs")) f.remove("/meta/lost_discs");  // written by the run this one resumes
+  if (!sim.lost_discs().empty()) {
+    std::vector<std::string> lines;
+    for (const LostDisc& l : sim.lost_discs()) {
+      char line[200];
+      std::snprintf(line, sizeof line, "disc %d (%s) left the model's bounds at t = %.6g s and was frozen at (%.4g, %.4g) m",
+                    l.disc, sim.model().assembly.division_names[sim.discs().division[static_cast<std::size_t>(l.disc)]].c_str(),
+                    l.time, l.x, l.z);
+      lines.push_back(line);
+    }
+    f.write_strings("/meta/lost_discs", lines);
+    attach_doc(f, "/meta/lost_discs");
+  }
   write_frame_views(f);
   // Close every dataset before the file, then make the name final.
   w.close_sets();

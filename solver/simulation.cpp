@@ -536,8 +536,23 @@ void Simulation::Impl::actuator_force() {
   actuator_fz = -laws::gravity_at(act.axial_force, model.loads.gravity_ramp, time);
 }
 
+// A disc far outside the model (bounds_margin × its size beyond the initial box) has fallen or
+// been flung off the structure and its ground: nothing can reach it again, so it is frozen
+// there (no velocity, no inverse mass: the half kicks leave it at rest, and it takes no more
+// work from gravity) and listed, instead of ending the run. Its kinetic energy leaves the
+// account with it, which the energy watchdog (KE ≤ what the loads supplied) allows.
+void Simulation::Impl::lose(int64_t k) {
+  Kinematics& q = d.kin[static_cast<std::size_t>(k)];
+  lost.push_back({time, static_cast<int32_t>(k), q.x, q.z});
+  q.vx = 0.0;
+  q.vz = 0.0;
+  q.omega = 0.0;
+  d.inv_inertia[static_cast<std::size_t>(k)] = 0.0;
+}
+
 // A disc that moves more than a quarter of its radius in one step, or a non-finite value,
-// means the explicit scheme has gone unstable; a disc far outside the model has escaped.
+// means the explicit scheme has gone unstable; a free disc far outside the model is lost
+// (lose()); a support there has been driven off by its load.
 bool Simulation::Impl::watchdog(double worst) {
   const int64_t n = static_cast<int64_t>(d.size());
   const bool check_box = steps % 256 == 0;
@@ -547,6 +562,10 @@ bool Simulation::Impl::watchdog(double worst) {
     const bool bad_step = !(s < 0.25);
     const bool outside = d.kin[k].x < box_xmin || d.kin[k].x > box_xmax || d.kin[k].z < box_zmin || d.kin[k].z > box_zmax;
     if (!bad_step && !outside) continue;
+    if (!bad_step && d.support[k] == 0 && std::isfinite(d.kin[k].x) && std::isfinite(d.kin[k].z)) {
+      if (d.inv_inertia[static_cast<std::size_t>(k)] != 0.0) lose(k);
+      continue;
+    }
     std::ostringstream msg;
     msg << "unstable at step " << steps << " (t = " << time << " s): disc " << k << " at (" << d.kin[k].x << ", "
         << d.kin[k].z << ") m";
@@ -575,6 +594,7 @@ void Simulation::set_threads(int threads) {
   s.shares.reset(static_cast<int64_t>(s.d.size()), s.threads);
 }
 int Simulation::threads() const { return impl_->threads; }
+const std::vector<LostDisc>& Simulation::lost_discs() const { return impl_->lost; }
 
 bool Simulation::step() {
   Impl& s = *impl_;

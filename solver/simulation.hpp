@@ -21,6 +21,14 @@ struct CrackEvent {
   int32_t i, j;   // the bond's discs
 };
 
+// A free disc that left the model's bounds (a fragment flung or fallen off the structure and
+// its ground): frozen where it was found, out of reach of everything (Simulation::Impl::watchdog).
+struct LostDisc {
+  double time;  // when the watchdog found it outside [s]
+  int32_t disc;
+  double x, z;  // where it stays [m]
+};
+
 // Quantities of /series in run.h5 at the current time.
 struct Observables {
   double time = 0.0;
@@ -75,6 +83,8 @@ class Simulation {
   const Contacts& contacts() const;
   const PairTable& pair_table() const;
   const std::vector<CrackEvent>& cracks() const;
+  // Free discs that left the model's bounds, in the order found (frozen there; see LostDisc).
+  const std::vector<LostDisc>& lost_discs() const;
   // Cracks per division and cause: [division][0 tension, 1 shear].
   const std::vector<std::array<int64_t, 2>>& division_cracks() const;
   Observables observe() const;

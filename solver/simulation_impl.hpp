@@ -38,6 +38,8 @@ struct Simulation::Impl {
   ThreadShares shares;  // each thread's discs in the step's loops
   double gravity = 0.0, damping_c = 0.0;
   std::vector<CrackEvent> cracks;
+  std::vector<LostDisc> lost;
+  void lose(int64_t k);
   std::vector<std::array<int64_t, 2>> division_cracks;
   int64_t cracks_tension = 0, cracks_shear = 0;
   // Bonds broken in this step: a buffer of fixed size that the pair loop fills without locks,

@@ -38,6 +38,7 @@ struct RunData {
   std::map<std::string, int64_t> meta_ints{{"seed", 7}, {"steps", 100000}, {"threads", 2}, {"complete", 1}};
 
   std::vector<std::string> divisions, supports;
+  std::vector<std::string> lost_discs;  // /meta/lost_discs when not empty
   std::vector<double> radius, mass, initial_position;  // position [2N]
   std::vector<int32_t> division, support;
   std::vector<int32_t> bond_i, bond_j, bond_division;
@@ -99,6 +100,7 @@ inline void write_run(const std::string& path, const RunData& r) {
     for (const auto& [k, v] : r.meta_ints) f.attr("/meta", k, v);
   }
   const hsize_t N = r.radius.size(), M = r.bond_i.size(), F = r.frame_time.size();
+  if (!r.lost_discs.empty()) strings(f, r, "/meta/lost_discs", r.lost_discs);
   strings(f, r, "/divisions/name", r.divisions);
   if (!r.supports.empty()) strings(f, r, "/supports/name", r.supports);
   dataset(f, r, "/particles/radius", r.radius);

@@ -61,6 +61,7 @@ Expected expected_for(const test::RunData& r, const std::string& file, const std
   for (double rad : r.radius) area += 2 * rad * 2 * rad * std::sqrt(3.0) / 2;
   n[prefix + "area"] = area;
   n[prefix + "crack_density"] = (nt + ns) / area;
+  n[prefix + "lost_discs"] = static_cast<double>(r.lost_discs.size());
   double zlo = 1e9, zhi = -1e9, xlo = 1e9, xhi = -1e9;
   for (std::size_t i = 0; i < N; ++i) {
     if (r.support[i]) continue;
@@ -137,7 +138,8 @@ void expect_matches(const test::FlatJson& got, const Expected& want) {
 
 TEST(Summary, EveryNumberMatchesTheRunFile) {
   const fs::path dir = test::temp_dir("summary");
-  const test::RunData data = test::wall_run(12, 8, 11, 40);
+  test::RunData data = test::wall_run(12, 8, 11, 40);
+  data.lost_discs = {"disc 3 (wall) left the model's bounds at t = 0.5 s and was frozen at (0, -40) m"};
   const std::string run = (dir / "run.h5").string();
   test::write_run(run, data);
   ReportOptions opt;

@@ -266,3 +266,55 @@ TEST(Output, ProblemsAreClearErrorsBeforeTheRun) {
   remove_run(opt.output);
   EXPECT_NO_THROW(solver::check_output(sim, opt));
 }
+
+// A disc that falls off the model (here a ball in free fall from 10 m: the box reaches 10 m
+// below its lowest point, 0 m, so it leaves at t = √(2·10/g) = 1.428 s) is frozen where the
+// watchdog finds it (its check every 256 steps: step 1536), not the end of the run; it stays
+// there, and a run interrupted after that and resumed keeps it frozen: the same file as without
+// the interruption, and /meta lost_discs = 1 in both.
+TEST(Checkpoint, DiscThatFallsOffTheModelIsFrozenAndStaysSoAcrossAResume) {
+  const auto ball = [] {
+    solver::Model m;
+    m.assembly.add(0.0, 10.0, 0.01, m.assembly.division_index("ball"));
+    m.materials = {fixtures::stiff_material(1e6, 1e5)};
+    m.loads.gravity = 9.80665;
+    m.settings.dt = 1e-3;
+    m.settings.duration = 2.5;
+    return m;
+  };
+  {
+    solver::Simulation sim(ball());
+    for (int k = 0; k < 2500; ++k) ASSERT_TRUE(sim.step()) << "step " << k << ": " << sim.instability();
+    ASSERT_EQ(sim.lost_discs().size(), 1u);
+    const solver::LostDisc& l = sim.lost_discs().front();
+    EXPECT_EQ(l.disc, 0);
+    EXPECT_NEAR(l.time, 1.536, 1e-12);
+    EXPECT_NEAR(l.z, 10.0 - 0.5 * 9.80665 * 1.536 * 1.536, 1e-9);  // velocity Verlet is exact in free fall
+    EXPECT_EQ(sim.discs().kin[0].z, l.z);                            // and it has not moved since
+    EXPECT_EQ(sim.discs().kin[0].vz, 0.0);
+    EXPECT_EQ(sim.observe().kinetic_energy, 0.0);
+  }
+  const std::string whole = temp_path("lost-whole.h5"), parts = temp_path("lost-parts.h5");
+  remove_run(whole);
+  remove_run(parts);
+  const auto go = [&](const std::string& path, bool resume, int64_t stop_at) {
+    solver::Simulation sim(ball());
+    solver::RunOptions opt;
+    opt.output = path;
+    opt.frames_every = 0.1;
+    opt.series_every = 0.01;
+    opt.stop_at_step = stop_at;
+    if (resume) opt.resume_from = solver::find_resume_point(path).source;
+    return solver::run(sim, opt);
+  };
+  EXPECT_EQ(go(whole, false, 0).status, "finished");
+  EXPECT_EQ(go(parts, false, 2000).status, "interrupted");
+  EXPECT_EQ(go(parts, true, 0).status, "finished");
+  EXPECT_EQ(meta_int(whole, "lost_discs"), 1);
+  EXPECT_EQ(meta_int(parts, "lost_discs"), 1);
+  for (const char* name : {"/frames/position", "/frames/velocity", "/series/kinetic_energy", "/series/time"}) {
+    const auto x = fixtures::read_dataset(whole, name), y = fixtures::read_dataset(parts, name);
+    ASSERT_TRUE(x.exists && y.exists) << name;
+    EXPECT_TRUE(x.bytes == y.bytes) << name << " differs from the uninterrupted run";
+  }
+}
