@@ -11,6 +11,10 @@ structure:
   # Two layers (one near each face) of 4 Ø25 B500B bars in the 0.5 m slice: 1963 mm² per layer,
   # longitudinal ratio 0.785 %. Each layer is a line of rebar discs: concrete with the bars in it.
   rebars: {length: long, count: 2, cover: 150 mm, bar_diameter: 25 mm, bars_per_layer: 4, steel: B500B}
+  # Stirrups, 2 legs of Ø10 every 150 mm (ρ_w 0.21 %): V_s = A_sw·f_y·0.9d/s = 157 mm² · 500 MPa ·
+  # 0.765 m / 0.15 m = 400 kN against M_n/H ≈ 330 kN, so that flexure governs (mdem's choice; built
+  # as a line of rebar discs every 300 mm at these 100 mm discs, docs/method.md "Stirrups").
+  stirrups: {bar_diameter: 10 mm, legs: 2, spacing: 150 mm, steel: B500B}
 materials:
   concrete: ../materials/c30.material.yaml        # calibrated on a random packing (softening, G_f fitted)
 load:
