@@ -64,6 +64,8 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   # The paper's scenarios, run until they crack: 36 s / 395 s, 4 s / 40 s, 1 s / 12 s (21 s
   # busy). PaperScenarios.EveryBundledScenarioRunsShortened stays in: 1.7 s / 6 s.
   PaperScenarios.Fig10CracksConcentrateAtRebarCutOff
+  # Fig. 8's framed wall to 0.16 s, 64 000 steps of 3517 discs: 28 s in Release; not run sanitized.
+  PaperScenarios.Fig8FramedWallCracksAtTheWallFootTheColumnsAndTheRightColumnFoot
   PaperScenarios.Fig5FrameCracksOnlyAtColumnFeetAndBeamJoints
   PaperScenarios.Fig4CompressionCracksParallelToLoadMostlyByTension
   # `mdem run`s long enough to be killed or to fill a disk part way, then resumed:

@@ -1,5 +1,5 @@
 // Every bundled scenario runs, and the paper's cases crack first where the paper says
-// (§4: Fig. 4 compression, Fig. 5 frame, Fig. 10 short rebars). Runs are shortened.
+// (§4: Fig. 4 compression, Fig. 5 frame, Fig. 8 framed wall, Fig. 10 short rebars). Runs are shortened.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "app/material_file.hpp"
 #include "app/scenario.hpp"
+#include "scratch_dir.hpp"
 #include "solver/simulation.hpp"
 
 using namespace mdem;
@@ -216,4 +217,73 @@ TEST(PaperScenarios, Fig10CracksConcentrateAtRebarCutOff) {
   EXPECT_GT(at, 40);
   EXPECT_GT(at, 1.3 * below) << at << " at the cut-off, " << below << " below";
   EXPECT_GT(at, 3 * above) << at << " at the cut-off, " << above << " above";
+}
+
+// Fig. 8: "Because of the effect of the strong concrete frame that surrounds the wall, fracture
+// occurs within the wall, particularly at the bottom. During stage 4, large cracks appear at the
+// boundary between the column and the bottom wall ... the bottom of the right frame column also
+// has been destroyed." Why the scenario is bonded at the masonry's strength and shaken at 1.5 g is
+// in docs/scenarios.md. Shortened: the same model and sine (1470 gal, 0.2 s) without the ramp cycle,
+// run to 0.16 s: the first strong half-cycle (wall foot and column feet crack, 0.03–0.06 s) and the
+// reverse one (the boundary between the left column and the wall opens, 0.13–0.15 s). The full scenario cracks the same
+// places in the same order a cycle later (0.23 s and 0.3–0.4 s), then the whole wall.
+TEST(PaperScenarios, Fig8FramedWallCracksAtTheWallFootTheColumnsAndTheRightColumnFoot) {
+  const std::string file = kScenarios + "/paper/fig8-framed-wall-sine.yaml";
+  std::string text = test::read_text(file);
+  const std::string ramp = "ramp_cycles: 1";
+  ASSERT_NE(text.find(ramp), std::string::npos);
+  text.replace(text.find(ramp), ramp.size(), "ramp_cycles: 0");
+  app::Scenario sc = app::load_scenario_text(text, file);
+  const double duration = 0.16;
+  sc.model.settings.duration = duration;
+  sc.model.settings.threads = 1;  // ctest runs tests side by side: one thread each
+  solver::Simulation sim(std::move(sc.model));
+  const auto initial = sim.initial_positions();
+  while (sim.time() < duration)
+    ASSERT_TRUE(sim.step()) << sim.instability();
+  const int wall = division_of(sim, "wall"), left = division_of(sim, "column_left"),
+            right = division_of(sim, "column_right"), ground = division_of(sim, "ground");
+  ASSERT_GE(wall, 0); ASSERT_GE(left, 0); ASSERT_GE(right, 0); ASSERT_GE(ground, 0);
+  const auto& division = sim.discs().division;  // the model gave its per-disc arrays to discs()
+  const double soffit = 3.0 - 0.3, column = 0.3;  // the scenario's height − beam_depth; column_width
+  auto pair = [&](const solver::CrackEvent& c, int a, int b) {
+    const int da = division[static_cast<std::size_t>(c.i)], db = division[static_cast<std::size_t>(c.j)];
+    return (da == a && db == b) || (da == b && db == a);
+  };
+  // Chance: the share of the wall's own springs in its bottom third.
+  int wall_bonds = 0, wall_bonds_low = 0;
+  const auto ends = sim.bond_ends();
+  for (const auto& e : ends) {
+    if (division[static_cast<std::size_t>(e[0])] != wall || division[static_cast<std::size_t>(e[1])] != wall) continue;
+    ++wall_bonds;
+    wall_bonds_low += 0.5 * (initial[static_cast<std::size_t>(e[0])][1] + initial[static_cast<std::size_t>(e[1])][1]) < soffit / 3.0;
+  }
+  const double chance = wall_bonds_low / static_cast<double>(wall_bonds);
+  int in_wall = 0, wall_low = 0, boundary = 0, right_foot = 0;
+  for (const auto& c : sim.cracks()) {
+    if (pair(c, wall, wall)) {
+      ++in_wall;
+      wall_low += c.z < soffit / 3.0;
+    }
+    boundary += pair(c, wall, left) || pair(c, wall, right);
+    right_foot += (pair(c, right, right) || pair(c, right, ground)) && c.z < column;
+  }
+  std::printf("Fig. 8 to %.3g s: %zu cracks; wall %d (%d in its bottom third, chance %.3f); wall-column %d; "
+              "right column foot %d\n", duration, sim.cracks().size(), in_wall, wall_low, chance, boundary, right_foot);
+  // "Particularly at the bottom": measured 151 of 151 wall cracks in the bottom third, where 0.33 of
+  // the wall's springs are. 0.6 is chance + 0.27: were 151 cracks spread as the springs are, the
+  // share would scatter by sqrt(0.33·0.67/151) = 0.038 about 0.33, so 0.6 is seven of those above.
+  EXPECT_GE(in_wall, 50);  // a crack along the 3 m wall's foot is ~100 springs
+  EXPECT_GT(wall_low / std::max(1.0, static_cast<double>(in_wall)), 0.6) << wall_low << " of " << in_wall;
+  // "Large cracks at the boundary between the column and the bottom wall": springs joining wall discs
+  // to column discs, 103 per column. Measured 105 (the left boundary whole, from the foot up, as the
+  // load reverses; 3 on the right). 30 asks for a crack over a third of one column's height, not a
+  // few stray springs. Checked to fail: `wall_frame_joint: none` gives 0 (and 2 cracks in all, so
+  // the wall's checks fail too); the boundary bonded at the frame's strength (solver/pair_params.cpp
+  // taking the larger cohesion, β and softening opening) gives 8; 980 gal gives no crack at all.
+  EXPECT_GE(boundary, 30);
+  // "The bottom of the right frame column also has been destroyed": a crack through the column in its
+  // lowest 0.3 m. The column is 5 discs wide and 9 springs cross between two of its rows; measured 8
+  // by 0.04 s. 6 asks for two thirds of them.
+  EXPECT_GE(right_foot, 6);
 }
