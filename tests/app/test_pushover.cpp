@@ -106,3 +106,15 @@ TEST(Pushover, CyclicHistoryIsTriangularAtConstantSpeed) {
     EXPECT_NE(std::string(e.what()).find("load.pushover"), std::string::npos) << e.what();
   }
 }
+
+// The published column test (scenarios/validation/tanaka-park-1990-unit5.yaml, run by
+// bench/published_column.cpp, docs/validation.md) loads, and its drift is over the test's shear
+// span: the cap's centre of mass within 1% of L = 1.65 m (measured 1.653 m at 50 mm discs; a
+// changed height or cap depth that moved it would compare drifts over different lengths).
+TEST(Pushover, PublishedColumnScenarioLoadsWithTheTestsShearSpan) {
+  const std::string file = std::string(MDEM_SOURCE_DIR) + "/scenarios/validation/tanaka-park-1990-unit5.yaml";
+  app::Scenario sc = app::load_scenario(file);
+  EXPECT_DOUBLE_EQ(sc.model.loads.actuator.axial_force, 963e3);
+  solver::Simulation sim(std::move(sc.model));
+  EXPECT_NEAR(sim.actuator_height() / 1.65, 1.0, 0.01);
+}
