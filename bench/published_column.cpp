@@ -5,10 +5,11 @@
 // /series/actuator_displacement, /meta actuator_height) and compared with the envelope of the
 // measured cyclic history (bench/data/tanaka-park-1990-unit5.csv).
 //
-//   mdem_bench_published_column [--out DIR] [--size MM] [--threads N] [--mdem PATH] [--run RUN.h5]
+//   mdem_bench_published_column [--out DIR] [--size MM] [--speed MM_PER_S] [--threads N] [--mdem PATH]
+//                               [--run RUN.h5]
 //
 // --run analyses an existing run.h5 instead of running the scenario; --size overrides the
-// scenario's packing diameter. Writes DIR/published_column.csv (one row per drift point: the
+// scenario's packing diameter (50 mm), --speed its pushover speed (10 mm/s; the duration follows). Writes DIR/published_column.csv (one row per drift point: the
 // measured envelope in each direction, their mean and the DEM's force), DIR/summary.csv (peak
 // forces, drifts at 20% strength loss, the issue's tolerances, section analysis) and
 // DIR/published_column.png/.svg (measured history and envelope with the DEM's curve). The
@@ -17,10 +18,11 @@
 // Envelope: of a cyclic history, in each direction, the points that go beyond every earlier
 // displacement in that direction (the first excursion to each new amplitude); the DEM's monotonic
 // curve is put through the same function, after a centred moving average over 0.1 s of the
-// series (the actuator's spring–dashpot force carries the discs' vibration). Peak: the largest
-// force of an envelope. Drift at 20% strength loss: the first drift past the peak where the
-// envelope falls below 0.8 × peak (linear interpolation); "not reached" when it stays above it
-// up to its last point.
+// series (the actuator's spring–dashpot force carries the discs' vibration), up to the first
+// sample whose kinetic energy exceeds 1 kJ (the column collapsing). Peak: the largest force of an
+// envelope. Drift at 20% strength loss: the first drift past the peak where the envelope falls
+// below 0.8 × peak (linear interpolation), or the DEM's collapse if that comes first; "not
+// reached" when the envelope stays above it up to its last point.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -176,16 +178,18 @@ std::string pct(double drift) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir = "published-column", run_path, mdem_path, size_mm;
+  std::string out_dir = "published-column", run_path, mdem_path, size_mm, speed_mm;
   int threads = 1;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--out")) out_dir = argv[k + 1];
     else if (!std::strcmp(argv[k], "--run")) run_path = argv[k + 1];
     else if (!std::strcmp(argv[k], "--mdem")) mdem_path = argv[k + 1];
     else if (!std::strcmp(argv[k], "--size")) size_mm = argv[k + 1];
+    else if (!std::strcmp(argv[k], "--speed")) speed_mm = argv[k + 1];
     else if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--size MM] [--threads N] [--mdem PATH] [--run RUN.h5]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--out DIR] [--size MM] [--speed MM_PER_S] [--threads N] [--mdem PATH] [--run RUN.h5]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -202,14 +206,19 @@ int main(int argc, char** argv) {
     // The copy in out_dir finds the material where the original does.
     const std::string material = "../../materials/c30.material.yaml";
     text.replace(text.find(material), material.size(), (source / "materials/c30.material.yaml").string());
-    if (!size_mm.empty()) {
-      const std::string packing = "packing: {diameter: 50 mm}";
-      const auto p = text.find(packing);
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const auto p = text.find(from);
       if (p == std::string::npos) {
-        std::fprintf(stderr, "%s: `%s` not found\n", scenario.c_str(), packing.c_str());
-        return 2;
+        std::fprintf(stderr, "%s: `%s` not found\n", scenario.c_str(), from.c_str());
+        std::exit(2);
       }
-      text.replace(p, packing.size(), "packing: {diameter: " + size_mm + " mm}");
+      text.replace(p, from.size(), to);
+    };
+    if (!size_mm.empty()) replace("packing: {diameter: 50 mm}", "packing: {diameter: " + size_mm + " mm}");
+    if (!speed_mm.empty()) {
+      replace("speed: 10 mm/s", "speed: " + speed_mm + " mm/s");
+      // The start, then 5% drift over at most 1.70 m (the cap's height varies with the packing).
+      replace("duration: 8.8 s", "duration: " + std::to_string(0.3 + 0.05 * 1.70 / (std::atof(speed_mm.c_str()) * 1e-3)) + " s");
     }
     const fs::path copy = fs::path(out_dir) / "scenario.yaml";
     write_atomically(copy, text);
@@ -247,13 +256,21 @@ int main(int argc, char** argv) {
     for (std::ptrdiff_t j = a; j <= b; ++j) s += force[static_cast<std::size_t>(j)];
     smooth[static_cast<std::size_t>(k)] = s / static_cast<double>(b - a + 1);
   }
-  const Curve dem = envelope(disp, smooth, height, 1.0);
-  double collapse_drift = kNaN;  // the first drift at which the kinetic energy exceeds 1 kJ
-  for (std::size_t k = 0; k < kinetic.size() && k < disp.size(); ++k)
-    if (kinetic[k] > 1000.0 && disp[k] > 0.0) {
-      collapse_drift = disp[k] / height;
+  // The quasi-static part: up to the first sample whose kinetic energy exceeds 1 kJ, as in
+  // bench/pushover_validation.cpp. After that the column is collapsing under its constant axial
+  // load and the actuator's force is an impact, not a resistance (shown, not compared).
+  std::size_t quasi = std::min(disp.size(), kinetic.size());
+  for (std::size_t k = 0; k < quasi; ++k)
+    if (kinetic[k] > 1000.0) {
+      quasi = k;
       break;
     }
+  const double collapse_drift = quasi < std::min(disp.size(), kinetic.size()) ? disp[quasi] / height : kNaN;
+  const auto head = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(quasi));
+  };
+  const Curve dem = envelope(head(disp), head(smooth), height, 1.0);
+  const Curve dem_all = envelope(disp, smooth, height, 1.0);
 
   // The test: the envelope of each direction and their mean.
   std::vector<double> mdisp, mforce;
@@ -267,14 +284,18 @@ int main(int argc, char** argv) {
   }
 
   std::ostringstream rows;
-  rows << "drift_pct,measured_pos_kN,measured_neg_kN,measured_kN,computed_kN\n";
+  rows << "drift_pct,measured_pos_kN,measured_neg_kN,measured_kN,computed_kN,computed_after_collapse_kN\n";
   const auto kn = [](double f) { return std::isnan(f) ? std::string() : std::to_string(f / 1e3); };
-  for (double x = 0.001; x <= std::max(last, dem.drift.empty() ? 0.0 : dem.drift.back()) + 1e-12; x += 0.001)
+  for (double x = 0.001; x <= std::max(last, dem_all.drift.empty() ? 0.0 : dem_all.drift.back()) + 1e-12; x += 0.001) {
+    const bool after = dem.drift.empty() || x > dem.drift.back();
     rows << pct(x) << ',' << kn(at(pos, x)) << ',' << kn(at(neg, x)) << ',' << kn(at(mean, x)) << ','
-         << kn(at(dem, x)) << '\n';
+         << kn(at(dem, x)) << ',' << (after ? kn(at(dem_all, x)) : std::string()) << '\n';
+  }
   write_atomically(fs::path(out_dir) / "published_column.csv", rows.str());
 
-  const Strength sm = strength(mean), sp = strength(pos), sn = strength(neg), sd = strength(dem);
+  const Strength sm = strength(mean), sp = strength(pos), sn = strength(neg);
+  Strength sd = strength(dem);
+  if (std::isnan(sd.loss_drift) && !std::isnan(collapse_drift)) sd.loss_drift = collapse_drift;
   const double ratio = sd.peak / sm.peak;
   const bool peak_met = std::abs(ratio - 1.0) <= 0.20;
   // The measured envelope keeps more than 80% of its peak up to its last drift, so its drift at 20%
@@ -304,9 +325,9 @@ int main(int argc, char** argv) {
   s << "measured_last_drift," << pct(sm.last_drift) << ",%\n";
   s << "computed_peak," << sd.peak / 1e3 << ",kN\n";
   s << "computed_peak_drift," << pct(sd.peak_drift) << ",%\n";
-  s << "computed_loss20_drift," << pct(sd.loss_drift) << ",% (empty: not reached)\n";
+  s << "computed_loss20_drift," << pct(sd.loss_drift) << ",% (or the collapse; empty: not reached)\n";
   s << "computed_last_drift," << pct(sd.last_drift) << ",%\n";
-  s << "computed_collapse_drift," << pct(collapse_drift) << ",% (kinetic energy > 1 kJ; empty: never)\n";
+  s << "computed_collapse_drift," << pct(collapse_drift) << ",% (kinetic energy > 1 kJ: the computed curve ends; empty: never)\n";
   s << "peak_ratio," << ratio << ",computed / measured\n";
   s << "peak_within_20pct," << (peak_met ? "met" : "NOT met") << ",\n";
   s << "loss20_within_30pct," << (loss_met ? "met" : "NOT met") << "," << loss_how << "\n";
@@ -335,7 +356,8 @@ int main(int argc, char** argv) {
   lines.push_back(as_line(pos, "measured envelope, + direction", 3, 2));
   lines.push_back(as_line(neg, "measured envelope, - direction", 4, 2));
   lines.push_back(as_line(mean, "measured envelope, mean", 1, 1));
-  lines.push_back(as_line(dem, "DEM, monotonic", 2, 1));
+  if (dem_all.drift.size() > dem.drift.size()) lines.push_back(as_line(dem_all, "DEM after collapse (kinetic energy > 1 kJ)", 5, 3));
+  lines.push_back(as_line(dem, "DEM, monotonic, quasi-static", 2, 1));
   reports::PlotAxes axes;
   axes.legend_bottom_right = true;
   const reports::PlotResult fig =

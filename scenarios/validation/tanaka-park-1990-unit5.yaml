@@ -43,6 +43,6 @@ load:
   # actuator force is then the column shear, the SPD's type II quantity).
   # M: monotonic (the test was cyclic), 10 mm/s, to 5% drift (the test reached 4.5%).
   pushover: {axial_load: 963 kN, speed: 10 mm/s, drift: 5 %, start: 0.3 s}
-duration: 8.6 s                           # M: start + 5% × 1.65 m / 10 mm/s
+duration: 8.8 s                           # M: start + 5% × 1.70 m / 10 mm/s (the cap is at 1.65-1.67 m)
 damping: {ratio: 0.05, frequency: 5 Hz}   # M: as scenarios/validation/pier-pushover.yaml
 output: {frames_every: 0.2 s, series_every: 5 ms}
