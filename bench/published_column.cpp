@@ -5,11 +5,12 @@
 // /series/actuator_displacement, /meta actuator_height) and compared with the envelope of the
 // measured cyclic history (bench/data/tanaka-park-1990-unit5.csv).
 //
-//   mdem_bench_published_column [--out DIR] [--size MM] [--speed MM_PER_S] [--threads N] [--mdem PATH]
-//                               [--run RUN.h5]
+//   mdem_bench_published_column [--out DIR] [--size MM] [--speed MM_PER_S] [--seed S] [--threads N]
+//                               [--mdem PATH] [--run RUN.h5]
 //
 // --run analyses an existing run.h5 instead of running the scenario; --size overrides the
-// scenario's packing diameter (50 mm), --speed its pushover speed (10 mm/s; the duration follows). Writes DIR/published_column.csv (one row per drift point: the
+// scenario's packing diameter (50 mm), --speed its pushover speed (10 mm/s; the duration follows),
+// --seed its packing seed (1). Writes DIR/published_column.csv (one row per drift point: the
 // measured envelope in each direction, their mean and the DEM's force), DIR/summary.csv (peak
 // forces, drifts at 20% strength loss, the tolerances, section analysis) and
 // DIR/published_column.png/.svg (measured history and envelope with the DEM's curve). The
@@ -178,7 +179,7 @@ std::string pct(double drift) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir = "published-column", run_path, mdem_path, size_mm, speed_mm;
+  std::string out_dir = "published-column", run_path, mdem_path, size_mm, speed_mm, seed;
   int threads = 1;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--out")) out_dir = argv[k + 1];
@@ -186,9 +187,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--mdem")) mdem_path = argv[k + 1];
     else if (!std::strcmp(argv[k], "--size")) size_mm = argv[k + 1];
     else if (!std::strcmp(argv[k], "--speed")) speed_mm = argv[k + 1];
+    else if (!std::strcmp(argv[k], "--seed")) seed = argv[k + 1];
     else if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--size MM] [--speed MM_PER_S] [--threads N] [--mdem PATH] [--run RUN.h5]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--out DIR] [--size MM] [--speed MM_PER_S] [--seed S] [--threads N] [--mdem PATH] "
+                   "[--run RUN.h5]\n",
                    argv[0]);
       return 2;
     }
@@ -203,9 +207,6 @@ int main(int argc, char** argv) {
   if (run_path.empty()) {
     if (mdem_path.empty()) mdem_path = (fs::absolute(argv[0]).parent_path().parent_path() / "mdem").string();
     std::string text = read_text(scenario.string());
-    // The copy in out_dir finds the material where the original does.
-    const std::string material = "../../materials/c30.material.yaml";
-    text.replace(text.find(material), material.size(), (source / "materials/c30.material.yaml").string());
     const auto replace = [&](const std::string& from, const std::string& to) {
       const auto p = text.find(from);
       if (p == std::string::npos) {
@@ -214,6 +215,9 @@ int main(int argc, char** argv) {
       }
       text.replace(p, from.size(), to);
     };
+    // The copy in out_dir finds the material where the original does.
+    replace("../../materials/c30.material.yaml", (source / "materials/c30.material.yaml").string());
+    if (!seed.empty()) replace("seed: 1 ", "seed: " + seed + " ");
     if (!size_mm.empty()) replace("packing: {diameter: 50 mm}", "packing: {diameter: " + size_mm + " mm}");
     if (!speed_mm.empty()) {
       replace("speed: 10 mm/s", "speed: " + speed_mm + " mm/s");
@@ -223,6 +227,7 @@ int main(int argc, char** argv) {
     const fs::path copy = fs::path(out_dir) / "scenario.yaml";
     write_atomically(copy, text);
     run_path = (fs::path(out_dir) / "run.h5").string();
+    fs::remove(run_path);  // never analyse an earlier run's file if this one writes none
     const std::string cmd = "'" + mdem_path + "' run '" + copy.string() + "' -o '" + run_path + "' --force -q --threads " +
                             std::to_string(threads);
     std::fprintf(stderr, "%s\n", cmd.c_str());
