@@ -221,9 +221,10 @@ class Builder {
     rebars_through(false);
   }
 
-  // The cheapest chain of free discs (not `laid`) from p0 to p1 through neighbours with a gap of
-  // at most reach·(r_i + r_j) − r_i − r_j, each within `band` of the segment (Dijkstra). It starts
-  // at a disc that touches (within reach) a laid disc near p0, or at `from`, or at the free disc
+  // The cheapest chain of discs from p0 to p1 through neighbours with a gap of at most
+  // reach·(r_i + r_j) − r_i − r_j, each within `band` of the segment (Dijkstra); it may pass
+  // through laid discs (a bar it crosses), which the caller leaves as they are. It starts at a
+  // free disc that touches (within reach) a laid disc near p0, or at `from`, or at the free disc
   // nearest p0, and ends at one that touches a laid disc near p1 (else at the free disc nearest
   // p1). A link costs its length, twice its run across the segment, four times its gap, and its
   // end's distance from the segment: touching links along the line, near it.
@@ -237,10 +238,11 @@ class Builder {
     const auto touches = [&](std::size_t i, std::size_t j) {
       return std::hypot(a_.x[j] - a_.x[i], a_.z[j] - a_.z[i]) <= reach * (a_.radius[i] + a_.radius[j]);
     };
-    const auto usable = [&](std::size_t i) {
+    const auto inside = [&](std::size_t i) {
       const double s = along_of(i);
-      return !laid[i] && off_of(i) <= band && s >= -band && s <= len + band;
+      return off_of(i) <= band && s >= -band && s <= len + band;
     };
+    const auto usable = [&](std::size_t i) { return !laid[i] && inside(i); };
     // The discs that hook onto a laid disc (a bar) within `band` of an end point.
     const auto hooks = [&](Point p) {
       std::vector<int32_t> out;
@@ -283,7 +285,9 @@ class Builder {
       if (std::binary_search(ends.begin(), ends.end(), at)) { reached = at; break; }
       grid.for_each_near(a_.x[i], a_.z[i], [&](int32_t jj) {
         const auto j = static_cast<std::size_t>(jj);
-        if (j == i || (!usable(j) && static_cast<int32_t>(j) != from) || !touches(i, j)) return;
+        // A laid disc inside the band (a bar the stirrup crosses) is passed through: the stirrup
+        // hooks around it, and the path keeps it as the bar's (rebars_through).
+        if (j == i || !inside(j) || !touches(i, j)) return;
         const double dx = a_.x[j] - a_.x[i], dz = a_.z[j] - a_.z[i];
         const double link = std::hypot(dx, dz);
         const double step = link + 2.0 * std::abs(-dx * uz + dz * ux) + off_of(j) + 4.0 * (link - a_.radius[i] - a_.radius[j]);
@@ -349,7 +353,7 @@ class Builder {
         for (std::size_t g = 0; g + 1 < line.size(); ++g) {
           const std::vector<int32_t> path = chain(line[g], line[g + 1], laid, grid, d, reach, mine.empty() ? -1 : mine.back());
           for (int32_t i : path) {
-            if (!mine.empty() && mine.back() == i) continue;
+            if (laid[static_cast<std::size_t>(i)]) continue;  // a bar it crosses stays the bar's
             mine.push_back(i);
             laid[static_cast<std::size_t>(i)] = true;
           }

@@ -29,9 +29,13 @@ structure:
   # side face at the third points); rc_pier takes one bar count for every layer, so the total
   # (3770 mm², ρ = 1.25%) is kept and spread evenly (section analysis in the bench: M_n 3% lower).
   # M: eps_u 10% (the SPD gives no rupture strain). long: the bars run the full height.
-  # The R12 ties are left out: rc_pier has no transverse steel (no confinement, no shear steel).
   rebars: {length: long, count: 4, cover: 62 mm, bar_diameter: 20 mm, bars_per_layer: 3,
            steel: {E: 200 GPa, f_y: 511 MPa, f_u: 675 MPa, eps_u: 0.10}}
+  # T: R12 ties at 110 mm, 4 legs, f_yt 325 MPa, f_su,t 429 MPa (SPD entry). M: E 200 GPa and
+  # eps_u 10% (not in the SPD). At 50 mm discs each tie is a line of rebar discs (lines every
+  # 110 mm, docs/method.md "Stirrups"); the J-hooks and the ties' out-of-plane legs are not modelled.
+  stirrups: {bar_diameter: 12 mm, legs: 4, spacing: 110 mm,
+             steel: {E: 200 GPa, f_y: 325 MPa, f_u: 429 MPa, eps_u: 0.10}}
 materials:
   # M: C30 (measured f'c 30.43 MPa, docs/calibration.md), 5% below the test's 32 MPa (< 15%).
   concrete: ../../materials/c30.material.yaml

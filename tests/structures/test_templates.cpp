@@ -392,6 +392,27 @@ TEST(RcPier, StirrupsAreLinesOfThePackingsDiscsBetweenTheBars) {
     // about 20°).
     EXPECT_GT(cos2, random ? 0.75 : 1.0 - 1e-12) << (random ? "random" : "lattice");
   }
+  // Four bar lines (a column with bars on its side faces too): each stirrup line crosses the two
+  // inner bars, whose discs stay the bars', and has discs in each of the three bays between them.
+  for (const bool random : {true, false}) {
+    ms::RcPierSpec spec;
+    spec.width = 0.55;
+    spec.height = 1.7;
+    spec.packing = random ? ms::PackingSpec::random_sizes(0.0335, 0.067) : ms::PackingSpec::triangular_lattice(0.05);
+    spec.rebars.count = 4;
+    spec.rebars.cover = 0.062;
+    spec.rebars.stirrup_lines = 0.11;
+    const Assembly a = ms::make_rc_pier(spec, 1);
+    const double pitch = (0.55 - 2 * 0.062) / 3.0;
+    std::vector<std::set<int>> bays(15);  // line k → the bays (0, 1, 2) its discs are in
+    for (std::size_t i : members(a, "stirrup")) {
+      const auto k = static_cast<std::size_t>(std::lround((a.z[i] - 0.055) / 0.11));
+      ASSERT_LT(k, bays.size());
+      bays[k].insert(static_cast<int>(std::floor((a.x[i] - 0.062) / pitch)));
+    }
+    for (std::size_t k = 0; k < 15; ++k)
+      EXPECT_EQ(bays[k], (std::set<int>{0, 1, 2})) << (random ? "random" : "lattice") << " line " << k;
+  }
   ms::RcPierSpec one;
   one.rebars.count = 1;
   one.rebars.stirrup_lines = 0.3;
