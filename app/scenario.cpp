@@ -203,13 +203,9 @@ struct Reinforcement {
   // `stirrup_lines`: the least multiple of the spacing that is at least 1.75 disc sizes, so that
   // concrete is left between two lines; each line carries the steel of the stirrups it stands
   // for.
-  bool stirrups = false;
-  double stirrup_diameter = 0.010, stirrup_legs = 2.0, stirrup_spacing = 0.100, stirrup_lines = 0.0;
+  double stirrup_diameter = 0.010, stirrup_legs = 2.0, stirrup_spacing = 0.100, stirrup_lines = 0.0;  // 0: none
   SteelGrade stirrup_steel;
   double stirrups_per_line() const { return stirrup_legs * stirrup_lines / stirrup_spacing; }
-  double stirrup_area_per_line() const {
-    return stirrups_per_line() * 0.25 * 3.141592653589793 * stirrup_diameter * stirrup_diameter;
-  }
   double stirrup_ratio() const {
     return stirrup_legs * 0.25 * 3.141592653589793 * stirrup_diameter * stirrup_diameter / (thickness * stirrup_spacing);
   }
@@ -357,7 +353,6 @@ solver::Assembly read_structure(const Node& s, uint64_t seed, std::vector<Materi
     const double link = spec.rebars.diameter > 0.0 ? spec.rebars.diameter : packing_spec->typical();
     if (auto st = s.optional("stirrups")) {
       st->allow_only({"bar_diameter", "legs", "spacing", "steel"});
-      bars->stirrups = true;
       if (auto v = st->optional("bar_diameter")) bars->stirrup_diameter = v->quantity(D::length, ranges::bar_diameter);
       if (auto v = st->optional("legs")) bars->stirrup_legs = v->number(ranges::bars_per_layer);
       if (auto v = st->optional("spacing")) bars->stirrup_spacing = v->quantity(D::length, ranges::bar_spacing);
