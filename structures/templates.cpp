@@ -334,7 +334,6 @@ class Builder {
         double best_d2 = INFINITY;
         grid.for_each_near(p.x, p.z, [&](int32_t i) {
           const double d2 = (a_.x[i] - p.x) * (a_.x[i] - p.x) + (a_.z[i] - p.z) * (a_.z[i] - p.z);
-          if (!lattice && laid[static_cast<std::size_t>(i)]) return;
           if (d2 < best_d2 || (d2 == best_d2 && i < best)) { best_d2 = d2; best = i; }
         });
         return best;
