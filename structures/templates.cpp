@@ -278,7 +278,8 @@ class Builder {
     }
     int32_t reached = -1;
     while (!queue.empty()) {
-      const auto [c, at] = queue.top();
+      const double c = queue.top().first;  // not a structured binding: clang's lambdas cannot capture one
+      const int32_t at = queue.top().second;
       queue.pop();
       const auto i = static_cast<std::size_t>(at);
       if (c > cost[i]) continue;
