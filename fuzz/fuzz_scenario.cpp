@@ -66,17 +66,22 @@ double length_or(const YAML::Node& map, const char* key, double fallback) {
   return v && *v > 0 ? *v : fallback;
 }
 
+// Deeper than kMaxDepth the guard's walks stop (a recursive alias is infinitely deep, and the
+// visit budget alone let it overflow the stack under ASan first); the loader refuses such a
+// document itself ("nested too deeply" below 100 levels, app/yaml_reader.cpp).
+constexpr int kMaxDepth = 64;
+
 // Smallest diameter named anywhere in the structure (packing, ground, rebars); 0 if none.
-void smallest_diameter(const YAML::Node& n, double& d, int& visits) {
-  if (!n || ++visits > kMaxVisits) return;
+void smallest_diameter(const YAML::Node& n, double& d, int& visits, int depth = 0) {
+  if (!n || ++visits > kMaxVisits || depth > kMaxDepth) return;
   if (n.IsMap()) {
     for (const auto& kv : n) {
       if (kv.first.IsScalar() && kv.first.Scalar().find("diameter") != std::string::npos)
         if (const auto v = quantity(kv.second, Dimension::length); v && *v > 0) d = d > 0 ? std::min(d, *v) : *v;
-      smallest_diameter(kv.second, d, visits);
+      smallest_diameter(kv.second, d, visits, depth + 1);
     }
   } else if (n.IsSequence()) {
-    for (const auto& item : n) smallest_diameter(item, d, visits);
+    for (const auto& item : n) smallest_diameter(item, d, visits, depth + 1);
   }
 }
 
@@ -163,15 +168,15 @@ bool names_a_bad_file(const std::string& s) {
   return fs::file_size(p, ec) > kMaxFileBytes;
 }
 
-bool any_bad_file(const YAML::Node& n, int& visits) {
-  if (!n || ++visits > kMaxVisits) return false;
+bool any_bad_file(const YAML::Node& n, int& visits, int depth = 0) {
+  if (!n || ++visits > kMaxVisits || depth > kMaxDepth) return false;
   if (n.IsScalar()) return names_a_bad_file(n.Scalar());
   if (n.IsMap()) {
     for (const auto& kv : n)
-      if (any_bad_file(kv.first, visits) || any_bad_file(kv.second, visits)) return true;
+      if (any_bad_file(kv.first, visits, depth + 1) || any_bad_file(kv.second, visits, depth + 1)) return true;
   } else if (n.IsSequence()) {
     for (const auto& item : n)
-      if (any_bad_file(item, visits)) return true;
+      if (any_bad_file(item, visits, depth + 1)) return true;
   }
   return false;
 }
