@@ -194,7 +194,6 @@ int calibrate_command(const CalibrateArgs& args) {
   if (mix.name.empty()) mix.name = std::filesystem::path(stem_of(args.mix)).filename().string();
   calibrate::CalibrationOptions options;
   options.threads = args.threads > 0 ? args.threads : solver::usable_cores().count;
-  options.fit_strain_at_peak = args.fit_strain_at_peak;
   if (isatty(fileno(stderr)))
     options.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   // NAME.journal: removed once the calibration is written.

@@ -13,7 +13,6 @@ struct CalibrateArgs {
   int seeds = 0;        // 0: as in mix.yaml
   bool strict = false;  // exit 1 when a target cannot be reached
   bool force = false;   // replace an earlier calibration at OUTPUT (never another kind of file)
-  bool fit_strain_at_peak = false;  // stage 6 (experimental, docs/calibration.md "Strain at peak")
 };
 
 // Runs the calibration; progress on stderr (only when it is a terminal), a summary on stdout.

@@ -137,9 +137,6 @@ int main(int argc, char** argv) {
                       "auto (default: the usable cores) or N (independent virtual tests in parallel)");
   cal_cmd->add_option("--seeds", cal.seeds, "packing seeds (default: as in mix.yaml)")->check(CLI::Range(1, 100));
   cal_cmd->add_flag("--strict", cal.strict, "exit 1 when a target cannot be reached");
-  cal_cmd->add_flag("--fit-strain-at-peak", cal.fit_strain_at_peak,
-                    "also fit the strain at peak with the pore-springs' compressive curve (experimental: "
-                    "it does not converge yet for the bundled mixes, docs/calibration.md)");
   cal_cmd->add_flag("--force", cal.force, "replace an existing calibration at OUTPUT (never a file of another kind)");
 
   std::vector<std::string> report_inputs;

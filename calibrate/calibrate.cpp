@@ -610,94 +610,157 @@ void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const P
 // Stage 6: the strain at peak. With E, f'c and f_t fitted and the pore-springs linear in
 // compression, the compression test peaks near f'c/E (about half of concrete's ε_c1): the
 // specimen splits before anything bends its curve. The compressive curve of the springs
-// (laws/pore_spring.hpp) bends it, and a larger cohesion ratio κ defers the shear failure that
-// ends it. The scale invariance of §7 still holds with the curve: the stiffness scale s
-// multiplies every stress (E, f'c, f_t) and leaves strains; a factor λ on β − 1 and on ε_p
-// together multiplies f'c, f_t and ε_c1 and leaves E. So two ratios, R1 = f'c/f_t and
-// R2 = E·ε_c1/f'c, depend only on the shape: κ, the curve's k and ρ = ε_p/(β − 1). ρ is held at
-// 10 (the springs' compressive peak strain ten times their tensile onset; the measured R2 hardly
-// moves between ρ = 7.5 and 16 on C30); (ln κ, ln k) follow Newton steps on (ln R1, ln R2) with a
-// Broyden-updated Jacobian (start: ∂ln R1/∂ln κ ≈ 0.44 from the probes of stage 2, ∂ln R1/∂ln k
-// ≈ −0.5, ∂ln R2/∂ln κ ≈ 0, ∂ln R2/∂ln k ≈ 0.8); s by E_target/E and λ by f_t,target/f_t* (f_t at
-// the target E) at every step. At most strain_at_peak_evaluations; the best trial is kept (the
-// largest error in tolerances, ε_c1's being strain_at_peak_tolerance); then G_f is measured again
-// and the crack factor retuned once if it is off.
+// (laws/pore_spring.hpp) bends it: here with k = 1.05, a spring nearly elastic–perfectly
+// plastic that yields at ε_p = ρ·(β − 1), so that the specimen's curve bends as its springs
+// yield one after another and the contacts (linear) carry the rest; a larger cohesion ratio κ
+// defers the shear failure that ends the test. The scale invariance of §7 still holds: the
+// stiffness scale s multiplies every stress (E, f'c, f_t) and leaves strains; a factor λ on
+// β − 1 and ε_p together multiplies f'c, f_t and ε_c1 and leaves E. So four numbers depend on
+// the shape (κ, ρ) alone, not on s and λ:
+//   y0 = ln(f'c/f_t), y1 = ln(E·ε_c1/f'c)            (the shape's targets R1, R2),
+//   y2 = ln(E/s),     y3 = ln(√(f'c·f_t)/(s·(β − 1))) (the s and β − 1 that hit E and the strengths).
+// Measured on C30 (docs/calibration.md): R2 is largest near ρ = 5 (2.66 at κ = 10) and falls
+// towards the linear spring's 1.1 as ρ grows, so ρ ≥ 5 is the branch on which R2 is monotonic.
+// Newton steps on (y0, y1) over (ln κ, ln ρ) with a Broyden-updated 4×2 Jacobian inside a trust
+// region (a worse trial halves it and the next step starts again from the best shape); rows y2
+// and y3 predict the scales each trial needs. Once the shape is on target, the remaining trials
+// correct s and β − 1 at that shape. At most strain_at_peak_evaluations; the best trial is kept
+// (the largest error in tolerances, ε_c1's being strain_at_peak_tolerance); then G_f is measured
+// again and the crack factor retuned once if it is off.
 void Calibrator::fit_strain_at_peak(Point& p, Evaluation& ev) {
   if (!fits_strain_at_peak()) return;
   const double target = mix_.strain_at_peak;
   say("strain at peak: target " + fmt("%.2f permil", target * 1e3) + ", measured " +
       fmt("%.2f permil", ev.measured.strain_at_peak.mean * 1e3) + " with linear springs in compression");
   if (std::abs(ev.measured.strain_at_peak.mean / target - 1.0) <= options_.strain_at_peak_tolerance) return;
-  const double R1t = mix_.compressive_strength / mix_.tensile_strength;
-  const double R2t = mix_.youngs_modulus * target / mix_.compressive_strength;
-  constexpr double kRho = 10.0;
-  double J[2][2] = {{0.44, -0.5}, {0.0, 0.8}};
-  Point q = p;
-  q.kappa = std::min(kKappaHigh, 2.0 * p.kappa);
-  q.shape = std::clamp(1.15 * eurocode_curve_shape(mix_.youngs_modulus, target, mix_.compressive_strength), 1.2, 8.0);
-  q.peak_strain = kRho * q.strain_limit;
-  Point best = p;
-  Evaluation best_ev = ev;
+  const double fct = mix_.compressive_strength, ftt = mix_.tensile_strength, Et = mix_.youngs_modulus;
+  const double goal[2] = {std::log(fct / ftt), std::log(Et * target / fct)};
+  constexpr double kShape = 1.05, kRhoLow = 5.0, kRhoHigh = 80.0;
+  const double lo[2] = {std::log(kKappaLow), std::log(kRhoLow)}, hi[2] = {std::log(kKappaHigh), std::log(kRhoHigh)};
+  double J[4][2] = {{0.65, 0.33}, {-0.1, -0.43}, {-0.3, 0.12}, {0.33, 0.17}};
+  double x[2] = {std::log(std::clamp(2.0 * p.kappa, kKappaLow, kKappaHigh)), std::log(6.0)};
+  double scale = p.scale, strain_limit = p.strain_limit;
+  // A trial's score: the largest error in tolerances; but E and the strengths come first, so a
+  // trial that keeps them within theirs beats one that does not, whatever its ε_c1.
   auto score = [&](const Measured& m) {
     const double re = std::abs(m.strain_at_peak.mean / target - 1.0) / options_.strain_at_peak_tolerance;
-    return std::max(misfit(m), re);
+    const double rs = misfit(m);
+    return rs <= 1.0 ? std::max(rs, re) : 1e3 + std::max(rs, re);
   };
+  Point best = p;
+  Evaluation best_ev = ev;
   double best_score = score(ev.measured);
-  double prev_y[2] = {0, 0}, prev_x[2] = {0, 0};
+  double base_x[2] = {x[0], x[1]}, base_y[4] = {0, 0, 0, 0}, base_shape = 1e300;  // the best shape so far
+  double prev_y[4] = {0, 0, 0, 0}, prev_x[2] = {0, 0};
   bool have_prev = false;
+  double radius = 0.3;  // trust region in (ln κ, ln ρ), the max norm
   for (int it = 0; it < options_.strain_at_peak_evaluations; ++it) {
+    Point q = p;
+    q.kappa = std::exp(x[0]);
+    q.shape = kShape;
+    q.scale = scale;
+    q.strain_limit = strain_limit;
+    q.peak_strain = std::exp(x[1]) * strain_limit;
     Evaluation e;
     strength(q, &e);
     const Measured& m = e.measured;
     const double eps = m.strain_at_peak.mean, fc = m.compressive_strength.mean, ft = m.tensile_strength.mean,
                  E = m.youngs_modulus.mean;
     const double s = score(m);
-    say("  eps_p " + fmt("%.3g permil", q.peak_strain * 1e3) + ", k " + fmt("%.3g", q.shape) + ", kappa " +
-        fmt("%.3g", q.kappa) + ", beta-1 " + fmt("%.3g", q.strain_limit) + ", scale " + fmt("%.3g", q.scale) +
-        " -> strain at peak " + fmt("%.2f permil", eps * 1e3) + ", f'c " + mpa(fc) + ", f_t " + mpa(ft) + ", E " +
-        gpa(E) + "; f'c/f_t " + fmt("%.2f", fc / ft) + " (target " + fmt("%.2f", R1t) + "), E*eps/f'c " +
-        fmt("%.2f", E * eps / fc) + " (target " + fmt("%.2f", R2t) + ")");
+    const auto [rc, rt, rE] = relative_errors(m);
+    say("  strain at peak " + std::to_string(it + 1) + ": kappa " + fmt("%.3g", q.kappa) + ", eps_p " +
+        fmt("%.3g", std::exp(x[1])) + " x beta-1, beta-1 " + fmt("%.3g", q.strain_limit) + ", scale " +
+        fmt("%.3g", q.scale) + " -> strain at peak " + fmt("%.2f permil", eps * 1e3) + " (" + pct(eps / target - 1.0) +
+        "), f'c " + mpa(fc) + " (" + pct(rc) + "), f_t " + mpa(ft) + " (" + pct(rt) + "), E " + gpa(E) + " (" + pct(rE) +
+        ")");
     if (s < best_score) {
       best_score = s;
       best = q;
       best_ev = e;
     }
     if (s <= 1.0 || !(eps > 0.0 && fc > 0.0 && ft > 0.0 && E > 0.0)) break;
-    const double y[2] = {std::log(fc / ft), std::log(E * eps / fc)}, x[2] = {std::log(q.kappa), std::log(q.shape)};
+    const double y[4] = {std::log(fc / ft), std::log(E * eps / fc), std::log(E / q.scale),
+                         std::log(std::sqrt(fc * ft) / (q.scale * q.strain_limit))};
     if (have_prev) {  // Broyden: J += (Δy − J·Δx)·Δxᵀ/|Δx|²
-      const double dx[2] = {x[0] - prev_x[0], x[1] - prev_x[1]}, dy[2] = {y[0] - prev_y[0], y[1] - prev_y[1]};
+      const double dx[2] = {x[0] - prev_x[0], x[1] - prev_x[1]};
       const double n2 = dx[0] * dx[0] + dx[1] * dx[1];
       if (n2 > 1e-6)
-        for (int r = 0; r < 2; ++r) {
-          const double miss = dy[r] - (J[r][0] * dx[0] + J[r][1] * dx[1]);
+        for (int r = 0; r < 4; ++r) {
+          const double miss = y[r] - prev_y[r] - (J[r][0] * dx[0] + J[r][1] * dx[1]);
           for (int c = 0; c < 2; ++c) J[r][c] += miss * dx[c] / n2;
         }
     }
-    prev_y[0] = y[0]; prev_y[1] = y[1]; prev_x[0] = x[0]; prev_x[1] = x[1];
+    std::copy(y, y + 4, prev_y);
+    std::copy(x, x + 2, prev_x);
     have_prev = true;
-    const double r0 = std::log(R1t) - y[0], r1 = std::log(R2t) - y[1];
-    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-    double dk = r0 / 0.44, dshape = r1 / 0.8;
-    if (std::abs(det) > 1e-3) {
-      dk = (r0 * J[1][1] - J[0][1] * r1) / det;
-      dshape = (J[0][0] * r1 - J[1][0] * r0) / det;
+    // The shape's misfit in its tolerances: f'c/f_t to 2%, E·ε_c1/f'c to half of ε_c1's.
+    const double shape_miss =
+        std::max(std::abs(goal[0] - y[0]) / 0.02, std::abs(goal[1] - y[1]) / (0.5 * options_.strain_at_peak_tolerance));
+    const bool again = it > 0 && std::abs(x[0] - base_x[0]) < 1e-9 && std::abs(x[1] - base_x[1]) < 1e-9;
+    if (again || shape_miss < base_shape) {  // at the same shape, the newer scales count
+      if (!again) radius = std::min(0.5, 1.5 * radius);
+      base_shape = shape_miss;
+      std::copy(x, x + 2, base_x);
+      std::copy(y, y + 4, base_y);
+    } else {
+      radius *= 0.5;
     }
-    q.kappa = std::clamp(q.kappa * std::exp(std::clamp(dk, -0.5, 0.5)), kKappaLow, kKappaHigh);
-    q.shape = std::clamp(q.shape * std::exp(std::clamp(dshape, -0.4, 0.4)), 1.2, 8.0);
-    const double lambda = std::clamp(mix_.tensile_strength / (ft * mix_.youngs_modulus / E), 0.5, 2.0);
-    q.strain_limit *= lambda;
-    q.peak_strain = kRho * q.strain_limit;
-    q.scale *= std::clamp(mix_.youngs_modulus / E, 0.5, 2.0);
+    double d[2] = {0.0, 0.0};
+    if (base_shape > 1.0) {  // step the shape from the best one; else only the scales move
+      const double r0 = goal[0] - base_y[0], r1 = goal[1] - base_y[1];
+      const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+      if (std::abs(det) > 1e-4) {
+        d[0] = (r0 * J[1][1] - J[0][1] * r1) / det;
+        d[1] = (J[0][0] * r1 - J[1][0] * r0) / det;
+      } else {
+        d[0] = r0 / 0.65;
+        d[1] = r1 / -0.43;
+      }
+      // ρ at a bound (R2 beyond the branch's reach): ρ stays there and κ alone takes f'c/f_t.
+      const double x1 = std::clamp(base_x[1] + d[1], lo[1], hi[1]);
+      if (x1 != base_x[1] + d[1] && std::abs(J[0][0]) > 1e-3) {
+        d[1] = x1 - base_x[1];
+        d[0] = (r0 - J[0][1] * d[1]) / J[0][0];
+      }
+      const double len = std::max(std::abs(d[0]), std::abs(d[1]));
+      if (len > radius) d[0] *= radius / len, d[1] *= radius / len;
+    }
+    for (int c = 0; c < 2; ++c) x[c] = std::clamp(base_x[c] + d[c], lo[c], hi[c]);
+    const double dx[2] = {x[0] - base_x[0], x[1] - base_x[1]};
+    // The scales the next shape needs, from rows y2 and y3 at the best shape (each at most ×2 per step).
+    const double E_per_scale = std::exp(base_y[2] + J[2][0] * dx[0] + J[2][1] * dx[1]);
+    const double strength_per = std::exp(base_y[3] + J[3][0] * dx[0] + J[3][1] * dx[1]);
+    scale = std::clamp(Et / E_per_scale, 0.5 * q.scale, 2.0 * q.scale);
+    strain_limit = std::clamp(std::sqrt(fct * ftt) / (scale * strength_per), 0.5 * q.strain_limit, 2.0 * q.strain_limit);
   }
   p = best;
   ev = std::move(best_ev);
   if (!(mix_.fracture_energy > 0.0) || !options_.fit_fracture_energy || p.peak_strain == 0.0) return;
+  // The curve moves G_f (C30: +21%); the crack factor is retuned, which moves f_t, so β − 1 and
+  // s are put back on the strengths at the same shape (ε_p stays ρ·(β − 1)), at most twice.
   std::optional<Stats> G = fracture_energy_at(p, 0);
   if (G && std::abs(G->mean / mix_.fracture_energy - 1.0) > options_.fracture_energy_tolerance) {
     tune_crack_factor(p);
-    Evaluation e;
-    strength(p, &e);
-    ev = std::move(e);
+    const double rho = p.peak_strain / p.strain_limit;
+    Point q = p;
+    for (int pass = 0; pass < 3; ++pass) {
+      Evaluation e;
+      const Predicted pr = strength(q, &e);
+      const auto [rc, rt, rE] = relative_errors(e.measured);
+      say("  strain at peak, G_f retuned " + std::to_string(pass + 1) + ": strain at peak " +
+          fmt("%.2f permil", e.measured.strain_at_peak.mean * 1e3) + " (" +
+          pct(e.measured.strain_at_peak.mean / target - 1.0) + "), f'c " + mpa(e.measured.compressive_strength.mean) +
+          " (" + pct(rc) + "), f_t " + mpa(e.measured.tensile_strength.mean) + " (" + pct(rt) + "), E " +
+          gpa(e.measured.youngs_modulus.mean) + " (" + pct(rE) + ")");
+      if (pass == 0 || score(e.measured) < score(ev.measured)) {
+        p = q;
+        ev = std::move(e);
+      }
+      if (score(ev.measured) <= 2.0 / 3.0 || pass == 2) break;  // with a margin, as the strength fit
+      q.strain_limit *= strain_factor(pr);
+      q.peak_strain = rho * q.strain_limit;
+      q.scale *= pr.factor;
+    }
     G = fracture_energy_at(p, 0);
   }
   if (G) ev.measured.fracture_energy = *G;

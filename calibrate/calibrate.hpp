@@ -89,12 +89,11 @@ struct CalibrationOptions {
   double fracture_energy_tolerance = 0.10;
   // Fit the compressive curve of the pore-springs (Material::compression_peak_strain, _shape) and
   // κ so that the compression test peaks at the mix's strain_at_peak within this tolerance, with
-  // f'c, f_t and E kept within theirs (stage 6). Off by default: it does not converge yet on the
-  // bundled mixes (docs/calibration.md, "Strain at peak"); off: linear in compression, ε_c1
-  // reported only.
-  bool fit_strain_at_peak = false;
+  // f'c, f_t and E kept within theirs (stage 6, docs/calibration.md "Strain at peak"); it runs
+  // for a mix with a strain_at_peak target. Off: linear in compression, ε_c1 reported only.
+  bool fit_strain_at_peak = true;
   double strain_at_peak_tolerance = 0.10;
-  int strain_at_peak_evaluations = 10;  // budget of stage 6
+  int strain_at_peak_evaluations = 14;  // budget of stage 6
   double start_cohesion_ratio = 0.0; // NLopt's start for κ; 0: interpolated between the probes
   std::function<void(const std::string&)> progress;  // one line per stage / evaluation
   // Finished virtual tests are journalled here and recalled on a rerun (journal.hpp); may be null.

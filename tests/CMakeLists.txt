@@ -48,6 +48,8 @@ set(MDEM_SLOW_UNDER_SANITIZERS
   # A whole calibration with the fracture-energy stage (tension tails) on three seeds: 86 s in
   # Release at -j2 on a busy machine; not timed sanitized.
   Calibrate.FitsTheFractureEnergyOfTheTensionTail
+  # A whole calibration with stage 6 (the strain at peak) on three seeds of the small mix.
+  Calibrate.FitsTheStrainAtPeakWithThePoreSpringsCompressiveCurve
   # The Fig. 4 specimen run to 6 ms, its peak against the material's f'c: 1 s in Release.
   PaperScenarios.Fig4PeaksAtItsMaterialsCalibratedStrength
   # The validation pier pushed to 1 % drift, 0.5 M steps of 300 discs: 13 s in Release.

@@ -145,11 +145,66 @@ TEST(Calibrate, FitsTheFractureEnergyOfTheTensionTail) {
   const double ec = c.measured.compressive_strength.mean / mix.compressive_strength - 1.0;
   const double et = c.measured.tensile_strength.mean / mix.tensile_strength - 1.0;
   EXPECT_EQ(c.reached, std::abs(ec) <= o.strength_tolerance && std::abs(et) <= o.strength_tolerance) << c.note;
-  if (!c.reached) EXPECT_NE(c.note.find("targets not met"), std::string::npos) << c.note;
+  if (!c.reached) {
+    EXPECT_NE(c.note.find("targets not met"), std::string::npos) << c.note;
+  }
   const mc::FractureEnergy again =
       mc::measure_fracture_energy(mc::make_specimens(mix, 2), c.material, mix, o);
   EXPECT_EQ(again.reached, 3);
   EXPECT_DOUBLE_EQ(again.energy.mean, c.measured.fracture_energy.mean);
   std::printf("G_f %.1f J/m2 (target %.1f), crack factor %.3f, u_f %.3g m\n", c.measured.fracture_energy.mean,
               mix.fracture_energy, c.crack_factor, c.material.softening_opening);
+}
+
+TEST(Calibrate, FitsTheStrainAtPeakWithThePoreSpringsCompressiveCurve) {
+  // Targets measured on a known material whose pore-springs yield in compression (k = 1.05,
+  // ε_p = 7·(β − 1), four times the cohesion ratio of RecoversKnownMicroParameters); the calibration
+  // starts from linear springs, which peak near f'c/E, and stage 6 must find a curve that puts
+  // ε_c1 within its 10% with E and both strengths kept within theirs.
+  mc::Mix mix = small_mix({1, 2, 3});
+  mix.specimen.width = 0.060;  // 2.25 times the small mix's discs (160 per seed): less jumpy strengths
+  mix.specimen.height = 0.120;
+  mix.dashpot_ratio = 0.6;
+  mc::CalibrationOptions o;
+  o.threads = 2;
+  o.rate_check = false;
+  const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, o.threads);
+  mc::ElasticInput in = mc::calibration_input(mix, specimens, 1.5);
+  in.cohesion_ratio = 9.6;
+  in.strain_limit = 1.0e-4;
+  in.shear_ratio = 0.35;
+  mdem::solver::Material known = mc::material_from_elastic(in);
+  known.compression_shape = 1.05;
+  known.compression_peak_strain = 7.0 * in.strain_limit;
+  mix.strain_at_peak = 2e-3;  // sets the compression test's rate; measured again below at the targets' rate
+  mc::Evaluation e = mc::evaluate(specimens, known, mix, o);
+  for (int k = 0; k < 2; ++k) {
+    mix.youngs_modulus = e.measured.youngs_modulus.mean;
+    mix.compressive_strength = e.measured.compressive_strength.mean;
+    mix.tensile_strength = e.measured.tensile_strength.mean;
+    mix.strain_at_peak = e.measured.strain_at_peak.mean;
+    e = mc::evaluate(specimens, known, mix, o);
+  }
+  // ν stays the elastic 0.2: the 10–40% secant's ν of yielding springs is not an elastic value
+  // (above 1/3 here), and the shear ratio is given anyway.
+  mix.shear_ratio = 0.35;
+  const double linear_peak = mix.compressive_strength / mix.youngs_modulus;
+  std::printf("known: E %.2f GPa, f'c %.2f MPa, f_t %.3f MPa, strain at peak %.3f permil (f'c/E %.3f permil)\n",
+              mix.youngs_modulus / 1e9, mix.compressive_strength / 1e6, mix.tensile_strength / 1e6,
+              mix.strain_at_peak * 1e3, linear_peak * 1e3);
+  // The known curve must matter, or the test shows nothing: ε_c1 well beyond the linear spring's f'c/E.
+  ASSERT_GT(mix.strain_at_peak, 1.6 * linear_peak);
+  // Three seeds of 70 discs: their mean f_t jumps by 6% between cohesion ratios 0.5% apart, where a
+  // crack path branches (measured: stage 6's trials at κ = 5.97 ... 6.01 gave f_t −2.4% ... −8.6%),
+  // so the strengths are held to 6% here, not the default 3%.
+  o.strength_tolerance = 0.06;
+  const mc::Calibration c = mc::calibrate(mix, o);
+  for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
+  EXPECT_TRUE(c.reached) << c.note;
+  EXPECT_NEAR(c.measured.strain_at_peak.mean / mix.strain_at_peak, 1.0, o.strain_at_peak_tolerance);
+  EXPECT_NEAR(c.measured.compressive_strength.mean / mix.compressive_strength, 1.0, o.strength_tolerance);
+  EXPECT_NEAR(c.measured.tensile_strength.mean / mix.tensile_strength, 1.0, o.strength_tolerance);
+  EXPECT_NEAR(c.measured.youngs_modulus.mean / mix.youngs_modulus, 1.0, o.modulus_tolerance);
+  EXPECT_GT(c.material.compression_peak_strain, 0.0);
+  EXPECT_DOUBLE_EQ(c.material.compression_shape, 1.05);
 }
