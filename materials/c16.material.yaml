@@ -4,14 +4,16 @@ material: "C16/20"
 micro:
   density: 2400 kg/m3
   packing_fraction: 0.8216539605
-  kn_contact: 431305239.4 N/m
-  ks_contact: 157872912.3 N/m
-  kn_pore: 1725220958 N/m
-  ks_pore: 631491649 N/m
+  kn_contact: 671328184.9 N/m
+  ks_contact: 245729766.2 N/m
+  kn_pore: 2685312739 N/m
+  ks_pore: 982919064.7 N/m
   alpha: 1.5
-  beta: 1.000037891
-  cohesion: 3882.620605 N
-  softening_opening: 3.359560368e-05 m
+  beta: 1.000024025
+  cohesion: 8672.127147 N
+  softening_opening: 2.890073381e-05 m
+  compression_peak_strain: 0.0001488651307
+  compression_shape: 1.05
   pore_friction: 0.5
   contact_friction: 0.5
   dashpot_ratio: 0.5
@@ -30,10 +32,10 @@ derivation:
   bond_density: 3.531553132
   pore_share: 0.8
   shear_ratio: 0.3660352294
-  stiffness_scale: 1.065158999
-  strain_limit: 3.789117414e-05
-  cohesion_ratio: 7.96835902
-  crack_factor: 0.3941096411
+  stiffness_scale: 1.657923884
+  strain_limit: 2.402538397e-05
+  cohesion_ratio: 18.03379606
+  crack_factor: 0.5277079377
 target:
   youngs_modulus: 2.86e+10 Pa
   poisson_ratio: 0.2
@@ -42,33 +44,33 @@ target:
   strain_at_peak: 0.00187
   fracture_energy: 129.3483472 J/m2
 measured:
-  youngs_modulus: 2.857812123e+10 Pa
-  poisson_ratio: 0.3182929272
-  compressive_strength: 23800111.71 Pa
-  tensile_strength: 1876972.16 Pa
-  strain_at_peak: 0.0009188126007
-  fracture_energy: 130.534812 J/m2
-  fracture_energy_std: 2.7316071 J/m2
-  youngs_modulus_std: 532245894.6 Pa
-  poisson_ratio_std: 0.01327188918
-  compressive_strength_std: 1104584.09 Pa
-  tensile_strength_std: 87013.07642 Pa
-  strain_at_peak_std: 8.811175218e-05
-  tensile_modulus: 2.609425601e+10 Pa
+  youngs_modulus: 2.858610891e+10 Pa
+  poisson_ratio: 0.2495155455
+  compressive_strength: 23381229.86 Pa
+  tensile_strength: 1956393.583 Pa
+  strain_at_peak: 0.001847005454
+  fracture_energy: 127.2076197 J/m2
+  fracture_energy_std: 4.122173969 J/m2
+  youngs_modulus_std: 2503409533 Pa
+  poisson_ratio_std: 0.01480551064
+  compressive_strength_std: 672353.1258 Pa
+  tensile_strength_std: 81073.94923 Pa
+  strain_at_peak_std: 0.000144318946
+  tensile_modulus: 4.052062642e+10 Pa
 fit:
   algorithm: "LN_BOBYQA"
-  evaluations: 14
+  evaluations: 21
   fit_evaluations: 1
-  simulations: 123
-  threads: 2
-  wall_time: 250.4041967 s
-  objective: 0.0002877993357
+  simulations: 177
+  threads: 1
+  wall_time: 752.8092374 s
+  objective: 0.001394256068
   reached: yes
   strength_tolerance: 0.03
   modulus_tolerance: 0.05
   reachable_ratio: {low: 8.119758466, high: 16.11798677}
-  rate_change_compression: 0.01666955196
-  rate_change_tension: 0.002339258816
+  rate_change_compression: 0.0004218377732
+  rate_change_tension: 0.003171909342
   note: ""
 curves:
   - "c16.curves.csv"

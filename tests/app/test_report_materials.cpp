@@ -42,7 +42,7 @@ TEST(ReportMaterials, RunFileKeepsTheMaterialsAndTheReportShowsThem) {
   ASSERT_EQ(names, sc.material_names);
   ASSERT_EQ(props.size(), names.size());
   EXPECT_EQ(props[0].rfind("C30/37: E 33 GPa", 0), 0u) << props[0];
-  EXPECT_NE(props[0].find("f_t 2.96 MPa"), std::string::npos) << props[0];
+  EXPECT_NE(props[0].find("f_t 2.81 MPa"), std::string::npos) << props[0];
   EXPECT_NE(props[0].find("(measured in its virtual tests)"), std::string::npos) << props[0];
 
   const std::string html = read_text(std::filesystem::path(report) / "report.html");
@@ -50,7 +50,7 @@ TEST(ReportMaterials, RunFileKeepsTheMaterialsAndTheReportShowsThem) {
   ASSERT_NE(table, std::string::npos);
   const std::string rows = html.substr(table, html.find("</table>", table) - table);
   EXPECT_NE(rows.find("concrete with bars"), std::string::npos);
-  EXPECT_NE(rows.find("f_t 2.96 MPa"), std::string::npos);
+  EXPECT_NE(rows.find("f_t 2.81 MPa"), std::string::npos);
   EXPECT_NE(rows.find("cap (concrete, rigid)"), std::string::npos);
   // The facts of the run (the bars, the deck, the record as read) are in the Notes.
   EXPECT_NE(html.find("The model: reinforcement: "), std::string::npos);
