@@ -37,7 +37,7 @@ std::string shortened(double drift_pct) {
 
 }  // namespace
 
-// Measured at 325.9 kN against M_n/H = 919 kN·m / 2.832 m = 324.6 kN (+0.4 %, with the scenario's
+// Measured at 316.9 kN against M_n/H = 919 kN·m / 2.832 m = 324.6 kN (−2.4 %, with the scenario's
 // stirrups; 313.0 kN before them; docs/validation.md has all four cases). The bar is 15 %. A bar that stayed elastic past f_y, or a deck left
 // out of the axial force, moves the peak far outside it; so would the rim-arm torque that held a
 // cracked pier up at 4.5× its strength (laws/relative_motion.hpp).
