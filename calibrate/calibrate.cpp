@@ -624,9 +624,11 @@ void Calibrator::fit_with_fracture_energy(Point& start, const Probe& lo, const P
 // Newton steps on (y0, y1) over (ln κ, ln ρ) with a Broyden-updated 4×2 Jacobian inside a trust
 // region (a worse trial halves it and the next step starts again from the best shape); rows y2
 // and y3 predict the scales each trial needs. Once the shape is on target, the remaining trials
-// correct s and β − 1 at that shape. At most strain_at_peak_evaluations; the best trial is kept
-// (the largest error in tolerances, ε_c1's being strain_at_peak_tolerance); then G_f is measured
-// again and the crack factor retuned once if it is off.
+// correct s and β − 1 at that shape. At most strain_at_peak_evaluations; the trial kept is the
+// one with E, f'c and f_t within their tolerances and the smallest error in tolerances (ε_c1's
+// being strain_at_peak_tolerance); a trial that misses a strength never beats one that keeps
+// them, so if none keeps them the linear result stays. Then G_f is measured again and, if off,
+// the crack factor retuned and β − 1 and s put back on the strengths.
 void Calibrator::fit_strain_at_peak(Point& p, Evaluation& ev) {
   if (!fits_strain_at_peak()) return;
   const double target = mix_.strain_at_peak;

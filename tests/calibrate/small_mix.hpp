@@ -26,4 +26,12 @@ inline calibrate::Mix small_mix(std::vector<uint64_t> seeds = {1, 2, 3, 4, 5, 6}
   return mix;
 }
 
+// The options of the calibration tests: both cores, no half-rate check (it doubles the tests).
+inline calibrate::CalibrationOptions test_options() {
+  calibrate::CalibrationOptions o;
+  o.threads = 2;
+  o.rate_check = false;
+  return o;
+}
+
 }  // namespace mdem::test

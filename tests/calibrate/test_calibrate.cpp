@@ -11,6 +11,7 @@
 namespace mc = mdem::calibrate;
 
 using mdem::test::small_mix;
+using mdem::test::test_options;
 
 TEST(Eurocode, MeanTensileStrength) {
   // C30/37: f_cm = 38 MPa, f_ck = 30 MPa, f_ctm = 0.30·30^(2/3) = 2.896 MPa (EN 1992-1-1 table 3.1: 2.9).
@@ -26,9 +27,7 @@ TEST(Calibrate, RecoversKnownMicroParameters) {
   // then rises monotonically over κ = 2.2 ... 3.1 (slope d ln(f'c/f_t)/d ln κ ≈ 0.6 near 2.4).
   mc::Mix mix = small_mix();
   mix.dashpot_ratio = 0.6;
-  mc::CalibrationOptions o;
-  o.threads = 2;
-  o.rate_check = false;
+  mc::CalibrationOptions o = test_options();
   const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, o.threads);
   mc::ElasticInput in = mc::calibration_input(mix, specimens, 1.5);
   const double kappa = 2.4, eps = 1.2e-4, shear = 0.35;
@@ -77,9 +76,7 @@ TEST(Calibrate, SaysPlainlyWhenTheRatioIsOutOfReach) {
   mc::Mix mix = small_mix();
   mix.seeds = {1, 2};
   mix.tensile_strength = 15e6;
-  mc::CalibrationOptions o;
-  o.threads = 2;
-  o.rate_check = false;
+  mc::CalibrationOptions o = test_options();
   o.max_evaluations = 1;
   const mc::Calibration c = mc::calibrate(mix, o);
   for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
@@ -134,9 +131,7 @@ TEST(Calibrate, FitsTheFractureEnergyOfTheTensionTail) {
   mc::Mix mix = small_mix({1, 2, 3});
   mix.fracture_energy = mc::fib_fracture_energy(38e6);  // 73·38^0.18 = 140.50 J/m² (C30/37's f_cm)
   EXPECT_NEAR(mix.fracture_energy, 140.50, 0.01);
-  mc::CalibrationOptions o;
-  o.threads = 2;
-  o.rate_check = false;
+  mc::CalibrationOptions o = test_options();
   const mc::Calibration c = mc::calibrate(mix, o);
   ASSERT_GT(c.material.softening_opening, (c.material.beta - 1.0) * 0.008);  // it softens at every spring length here
   EXPECT_NEAR(c.measured.fracture_energy.mean / mix.fracture_energy, 1.0, o.fracture_energy_tolerance);
@@ -165,9 +160,7 @@ TEST(Calibrate, FitsTheStrainAtPeakWithThePoreSpringsCompressiveCurve) {
   mix.specimen.width = 0.060;  // 2.25 times the small mix's discs (160 per seed): less jumpy strengths
   mix.specimen.height = 0.120;
   mix.dashpot_ratio = 0.6;
-  mc::CalibrationOptions o;
-  o.threads = 2;
-  o.rate_check = false;
+  mc::CalibrationOptions o = test_options();
   const std::vector<mc::LabSpecimen> specimens = mc::make_specimens(mix, o.threads);
   mc::ElasticInput in = mc::calibration_input(mix, specimens, 1.5);
   in.cohesion_ratio = 9.6;
