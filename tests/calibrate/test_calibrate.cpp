@@ -157,7 +157,7 @@ TEST(Calibrate, FitsTheStrainAtPeakWithThePoreSpringsCompressiveCurve) {
   // starts from linear springs, which peak near f'c/E, and stage 6 must find a curve that puts
   // ε_c1 within its 10% with E and both strengths kept within theirs.
   mc::Mix mix = small_mix({1, 2, 3});
-  mix.specimen.width = 0.060;  // 2.25 times the small mix's discs (160 per seed): less jumpy strengths
+  mix.specimen.width = 0.060;  // 2.25 times the small mix's area (about 160 discs a seed)
   mix.specimen.height = 0.120;
   mix.dashpot_ratio = 0.6;
   mc::CalibrationOptions o = test_options();
@@ -187,9 +187,9 @@ TEST(Calibrate, FitsTheStrainAtPeakWithThePoreSpringsCompressiveCurve) {
               mix.strain_at_peak * 1e3, linear_peak * 1e3);
   // The known curve must matter, or the test shows nothing: ε_c1 well beyond the linear spring's f'c/E.
   ASSERT_GT(mix.strain_at_peak, 1.6 * linear_peak);
-  // Three seeds of 70 discs: their mean f_t jumps by 6% between cohesion ratios 0.5% apart, where a
-  // crack path branches (measured: stage 6's trials at κ = 5.97 ... 6.01 gave f_t −2.4% ... −8.6%),
-  // so the strengths are held to 6% here, not the default 3%.
+  // On the small mix's 70-disc specimens the three seeds' mean f_t jumped by 6% between cohesion
+  // ratios 0.5% apart, where a crack path branches (stage 6's trials at κ = 5.97 ... 6.01 gave f_t
+  // −2.4% ... −8.6%); these larger ones jump less, but the strengths are held to 6%, not 3%.
   o.strength_tolerance = 0.06;
   const mc::Calibration c = mc::calibrate(mix, o);
   for (const std::string& line : c.log) std::printf("%s\n", line.c_str());
