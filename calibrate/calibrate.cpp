@@ -39,10 +39,6 @@ double eurocode_strain_at_peak(double fc) {
   return std::min(2.8, 0.7 * std::pow(std::max(0.0, fc / 1e6), 0.31)) * 1e-3;
 }
 
-double eurocode_curve_shape(double E, double eps_c1, double fc) {
-  return fc > 0.0 ? std::clamp(1.05 * E * eps_c1 / fc, 1.2, 5.0) : 2.0;
-}
-
 double fib_fracture_energy(double fc) { return 73.0 * std::pow(std::max(0.0, fc / 1e6), 0.18); }
 
 Stats stats(const std::vector<double>& v) {

@@ -67,10 +67,6 @@ double eurocode_tensile_strength(double compressive_strength);
 // Eurocode 2 table 3.1 strain at peak stress: ε_c1 = 0.7·f_cm^0.31 ‰ (f_cm in MPa), at most 2.8 ‰.
 double eurocode_strain_at_peak(double compressive_strength);
 
-// k of Sargin's curve, EC2 eq. 3.14: k = 1.05·E·ε_c1/f_cm, kept within [1.2, 5] (the shape the
-// calibration gives the pore-springs' compressive curve, Material::compression_shape).
-double eurocode_curve_shape(double youngs_modulus, double strain_at_peak, double compressive_strength);
-
 struct CalibrationOptions {
   int threads = 1;                   // virtual tests in parallel (results do not depend on it)
   double strength_tolerance = 0.03;  // f'c and f_t within 3% of the target
