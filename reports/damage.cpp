@@ -178,6 +178,10 @@ RunSummary summarize(const RunFile& run) {
     const std::vector<double> w = run.series("fracture_work");
     if (!w.empty()) s.fracture_work = w.back();
   }
+  if (run.has_series("crushing_work")) {  // physics version 6 on
+    const std::vector<double> w = run.series("crushing_work");
+    if (!w.empty()) s.crushing_work = w.back();
+  }
 
   s.state_by_index = classify(s.damage_index, damage_thresholds.damage_index);
   s.state = s.state_by_index;

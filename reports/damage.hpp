@@ -89,6 +89,7 @@ struct RunSummary {
   };
   std::optional<Pushover> pushover;
   std::optional<double> fracture_work;               // J dissipated by cracking at the end, /series/fracture_work
+  std::optional<double> crushing_work;               // J dissipated by crushing at the end, /series/crushing_work
   DamageState state_by_index = DamageState::none;
   std::optional<DamageState> state_by_drift;
   DamageState state = DamageState::none;  // the worse of the two

@@ -119,6 +119,7 @@ std::string damage(const RunReport& r) {
   row("peak top displacement (relative to the ground)",
       s.peak_top_displacement ? num(*s.peak_top_displacement * 1000, "%.3g") + " mm" : "&ndash;");
   row("energy dissipated by cracking", s.fracture_work ? num(*s.fracture_work) + " J" : "&ndash;");
+  row("energy dissipated by crushing", s.crushing_work ? num(*s.crushing_work) + " J" : "&ndash;");
   if (s.pushover) {
     const auto& p = *s.pushover;
     row("pushover: peak lateral force", num(p.peak_force / 1000) + " kN at drift " + pct(p.peak_drift));

@@ -33,6 +33,7 @@ Json run_json(const RunSummary& s, bool with_schema) {
   j["peak_base_shear"] = number_or_null(s.peak_base_shear);
   j["peak_top_displacement"] = number_or_null(s.peak_top_displacement);
   j["fracture_work"] = number_or_null(s.fracture_work);
+  j["crushing_work"] = number_or_null(s.crushing_work);
   if (s.pushover) {
     const auto& p = *s.pushover;
     j["pushover"] = {{"height", p.height}, {"peak_force", p.peak_force}, {"peak_drift", p.peak_drift},

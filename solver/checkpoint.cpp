@@ -34,8 +34,8 @@ namespace {
 
 // 2: one Verlet list with the bonds in it; 3: stored by i (CSR), no per-pair results;
 // 4: the checksum is XXH3-64 (was FNV-1a); 5: the pore-springs' softening ξ; 6: the bars' plastic
-// strain and rupture.
-constexpr int64_t kFormat = 7;
+// strain and rupture; 8: the pore-springs' crush c.
+constexpr int64_t kFormat = 8;
 const std::string kGroup = "/checkpoint";
 static_assert(sizeof(Kinematics) == 6 * sizeof(double) && std::is_trivially_copyable_v<Kinematics>);
 
@@ -80,7 +80,7 @@ struct Scalars {
 struct Arrays {
   std::vector<double> kin, phi, fx, fz, moment;  // kin: x, z, vx, vz, omega, radius per disc
   std::vector<float> x_ref, z_ref;
-  std::vector<double> bond_shear, bond_softening, bar_plastic, bar_shear;
+  std::vector<double> bond_shear, bond_softening, bond_crush, bar_plastic, bar_shear;
   std::vector<uint8_t> bond_state, bar_ruptured;
   std::vector<int32_t> contact_first, contact_j;
   std::vector<double> contact_shear;
@@ -97,6 +97,7 @@ struct Arrays {
     f("kinematics", kin); f("phi", phi); f("fx", fx); f("fz", fz); f("moment", moment);
     f("x_ref", x_ref); f("z_ref", z_ref);
     f("bond_shear_force", bond_shear); f("bond_state", bond_state); f("bond_softening", bond_softening);
+    f("bond_crush", bond_crush);
     f("bar_plastic", bar_plastic); f("bar_shear", bar_shear); f("bar_ruptured", bar_ruptured);
     f("contact_first", contact_first); f("contact_j", contact_j); f("contact_shear_force", contact_shear);
     f("contact_params", contact_params);
@@ -152,6 +153,7 @@ Loaded load(const h5::File& f) {
   for (auto* v : {&L.a.phi, &L.a.fx, &L.a.fz, &L.a.moment}) ok = ok && v->size() == n;
   ok = ok && L.a.x_ref.size() == n && L.a.z_ref.size() == n;
   ok = ok && L.a.kin.size() == 6 * n && L.a.bond_shear.size() == m && L.a.bond_state.size() == m && L.a.bond_softening.size() == m &&
+       L.a.bond_crush.size() == m &&
        L.a.bar_plastic.size() == m && L.a.bar_shear.size() == m && L.a.bar_ruptured.size() == m &&
        L.a.contact_first.size() == n + 1 && L.a.contact_j.size() == c &&
        L.a.contact_shear.size() == c && L.a.contact_params.size() == c &&
@@ -249,6 +251,7 @@ void save_checkpoint(h5::File& f, const Simulation& sim, const LoopState& loop, 
   a.kin = flatten<double>(d.kin); a.phi = d.phi;
   a.fx = d.fx; a.fz = d.fz; a.moment = d.moment; a.x_ref = d.x_ref; a.z_ref = d.z_ref;
   a.bond_shear = im.b.shear_force; a.bond_state = im.b.state; a.bond_softening = im.b.softening;
+  a.bond_crush = im.b.crush;
   a.bar_plastic = im.b.bar_plastic; a.bar_shear = im.b.bar_shear; a.bar_ruptured = im.b.bar_ruptured;
   a.contact_first = im.c.first; a.contact_j = im.c.j; a.contact_shear = im.c.shear_force;
   a.contact_params = im.c.params;
@@ -302,6 +305,8 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
     if (st > 2) throw std::runtime_error("damaged checkpoint: bond state out of range");
   for (double xi : L.a.bond_softening)
     if (!(xi >= 0.0 && xi <= 1.0)) throw std::runtime_error("damaged checkpoint: pore-spring softening out of [0, 1]");
+  for (double c : L.a.bond_crush)
+    if (!(c >= 0.0 && std::isfinite(c))) throw std::runtime_error("damaged checkpoint: a pore-spring's crush is negative or not finite");
   for (double ep : L.a.bar_plastic)
     if (!std::isfinite(ep)) throw std::runtime_error("damaged checkpoint: a bar's plastic strain is not finite");
   for (double v : L.a.bar_shear)
@@ -316,6 +321,7 @@ CheckpointInfo restore_checkpoint(const h5::File& f, Simulation& sim) {
   d.x_ref = std::move(a.x_ref); d.z_ref = std::move(a.z_ref);
   im.b.shear_force = std::move(a.bond_shear); im.b.state = std::move(a.bond_state);
   im.b.softening = std::move(a.bond_softening);
+  im.b.crush = std::move(a.bond_crush);
   im.b.bar_plastic = std::move(a.bar_plastic); im.b.bar_shear = std::move(a.bar_shear);
   im.b.bar_ruptured = std::move(a.bar_ruptured);
   im.c.first = std::move(a.contact_first); im.c.j = std::move(a.contact_j);

@@ -71,7 +71,7 @@ const char* const kSetPaths[] = {
 const char* const kSeriesNames[] = {"time", "ground_acceleration", "ground_displacement", "base_shear",
                                     "top_displacement", "kinetic_energy", "strain_energy", "platen_force",
                                     "platen_displacement", "lateral_strain", "fracture_work", "base_vertical",
-                                    "actuator_force", "actuator_displacement"};
+                                    "actuator_force", "actuator_displacement", "crushing_work"};
 constexpr std::size_t kSeriesCount = std::size(kSeriesNames);
 
 // `units` and `description` of every dataset of run.h5, in the words of docs/output.md. Units are
@@ -121,6 +121,7 @@ constexpr DatasetDoc kDatasetDocs[] = {
     {"/series/kinetic_energy", "J", "kinetic energy of the free discs, translational + rotational"},
     {"/series/strain_energy", "J", "strain energy of the pore-springs and contacts"},
     {"/series/fracture_work", "J", "energy the pore-springs have dissipated by cracking"},
+    {"/series/crushing_work", "J", "energy the pore-springs have dissipated by crushing (the plateau of their compressive curve)"},
     {"/series/cracks_tension", "1", "cumulative count of pore-springs cracked by tension"},
     {"/series/cracks_shear", "1", "cumulative count of pore-springs cracked by shear"},
     {"/series/platen_force", "N", "vertical force on platen_top, compression positive; 0 without platens"},
@@ -582,7 +583,7 @@ void RunWriter::write_series(const Simulation& sim, const Observables& o) {
   Impl& w = *impl_;
   const double row[] = {o.time, o.ground_acceleration, o.ground_displacement, o.base_shear, o.top_displacement,
                         o.kinetic_energy, o.strain_energy, o.platen_force, o.platen_displacement, o.lateral_strain,
-                        o.fracture_work, o.base_vertical, o.actuator_force, o.actuator_displacement};
+                        o.fracture_work, o.base_vertical, o.actuator_force, o.actuator_displacement, o.crushing_work};
   static_assert(std::size(row) == kSeriesCount);
   for (std::size_t k = 0; k < kSeriesCount; ++k) w.series_rows[k].push_back(row[k]);
   w.rows_ct.push_back(o.cracks_tension);

@@ -215,6 +215,7 @@ void Simulation::Impl::create_bonds() {
   b.shear_force.assign(count, 0.0);
   b.state.assign(count, static_cast<uint8_t>(BondState::intact));
   b.softening.assign(count, 0.0);
+  b.crush.assign(count, 0.0);
   b.bar_plastic.assign(count, 0.0);
   b.bar_shear.assign(count, 0.0);
   b.bar_ruptured.assign(count, 0);
@@ -399,9 +400,11 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
         if (bond >= 0) {
           const auto state = static_cast<BondState>(b.state[bond]);
           const laws::PoreSpringForce r =
-              laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state, b.softening[bond]);
+              laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state, b.softening[bond],
+                                      b.crush[bond]);
           b.shear_force[bond] = r.spring.shear;
           if (r.spring.softening != b.softening[bond]) b.softening[bond] = r.spring.softening;
+          if (r.spring.crush != b.crush[bond]) b.crush[bond] = r.spring.crush;
           if (r.spring.state != state) {
             b.state[bond] = static_cast<uint8_t>(r.spring.state);
             const auto slot = static_cast<std::size_t>(break_count.fetch_add(1, std::memory_order_relaxed) - broken_before);
@@ -695,7 +698,7 @@ double Simulation::Impl::bond_distance(int32_t i, int32_t j) const {
 laws::PoreSpringResult Simulation::Impl::bond_spring(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
   const auto q = static_cast<std::size_t>(bond);
   return laws::pore_spring(table.rows[row], bond_distance(i, j), b.rest_length[q], b.shear_force[q], 0.0,
-                           static_cast<BondState>(b.state[q]), b.softening[q]);
+                           static_cast<BondState>(b.state[q]), b.softening[q], b.crush[q]);
 }
 double Simulation::Impl::bond_bar_force(int32_t bond, int32_t i, int32_t j, uint16_t row) const {
   const auto q = static_cast<std::size_t>(bond);
@@ -788,16 +791,19 @@ Observables Simulation::observe() const {
   if (s.platen_top != 0) o.platen_displacement = drop(s.platen_top_disc) - drop(s.platen_bottom_disc);
   // Strain energy: what the pore-springs hold (laws::pore_spring_stored_energy), ½k·δ² in the
   // element springs' normal and F_t²/(2k_s) in their tangential parts; fracture work: what the
-  // pore-springs have dissipated by cracking (laws::pore_spring_fracture_work).
-  double se = 0.0, fw = 0.0;
+  // pore-springs have dissipated by cracking (laws::pore_spring_fracture_work); crushing work: by
+  // crushing (laws::pore_spring_crushing_work).
+  double se = 0.0, fw = 0.0, cw = 0.0;
   s.c.for_each_bond([&](int32_t q, int32_t i, int32_t j, int32_t bond) {
     const uint16_t row = s.c.row(static_cast<std::size_t>(q));
     const PairParams& p = s.table.rows[row];
     const auto k = static_cast<std::size_t>(bond);
     const double stretch = s.bond_distance(i, j) - s.b.rest_length[k];
-    se += laws::pore_spring_stored_energy(p, stretch, s.b.rest_length[k], s.bond_spring(bond, i, j, row).normal, s.b.shear_force[k]);
+    se += laws::pore_spring_stored_energy(p, stretch, s.b.rest_length[k], s.b.crush[k], s.bond_spring(bond, i, j, row).normal,
+                                          s.b.shear_force[k]);
     if (p.bar_area > 0.0) se += laws::bar_stored_energy(p, s.b.rest_length[k], s.bond_bar_force(bond, i, j, row), s.b.bar_shear[k]);
     fw += laws::pore_spring_fracture_work(p, s.b.rest_length[k], s.b.softening[k]);
+    cw += laws::pore_spring_crushing_work(p, s.b.rest_length[k], s.b.crush[k]);
   });
   s.c.for_each([&](int32_t q, int32_t i, int32_t j) {
     if (!overlapping(d.kin[i], d.kin[j])) return;
@@ -808,6 +814,7 @@ Observables Simulation::observe() const {
   });
   o.strain_energy = se;
   o.fracture_work = fw;
+  o.crushing_work = cw;
   o.cracks_tension = s.cracks_tension;
   o.cracks_shear = s.cracks_shear;
   return o;

@@ -41,6 +41,7 @@ struct Observables {
   double actuator_power = 0.0;  // what it and the axial force put in [W]
   double kinetic_energy = 0.0, strain_energy = 0.0;
   double fracture_work = 0.0;  // energy the pore-springs have dissipated by cracking [J]
+  double crushing_work = 0.0;  // energy the pore-springs have dissipated by crushing [J]
   int64_t cracks_tension = 0, cracks_shear = 0;
   double platen_force = 0.0, platen_displacement = 0.0, lateral_strain = 0.0;
 };

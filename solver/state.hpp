@@ -48,6 +48,7 @@ struct Bonds {
   std::vector<double> shear_force;        // tangential spring force, local frame [N]
   std::vector<uint8_t> state;             // BondState
   std::vector<double> softening;          // ξ ∈ [0, 1] of the softening branch (laws/pore_spring.hpp)
+  std::vector<double> crush;              // c ≥ 0 [m], permanent shortening by crushing (laws/pore_spring.hpp)
   std::vector<double> bar_plastic;        // plastic strain ε_p of the bar beside the spring (laws/steel_bar.hpp)
   std::vector<double> bar_shear;          // its dowel force [N]
   std::vector<uint8_t> bar_ruptured;      // 1 once that bar has ruptured

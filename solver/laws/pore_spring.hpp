@@ -26,15 +26,26 @@
 // strain e = −(D − L)/L, η = e/ε_p:
 //   F = −k_n,p·L·(ε_p/k)·(k·η − η²)/(1 + (k − 2)·η)   for η ≤ 1,   F = −k_n,p·L·ε_p/k beyond,
 // initial tangent k_n,p (the elastic stiffness is unchanged), tangent 0 at the peak force
-// k_n,p·L·ε_p/k, then a plateau. It is non-linear elastic (it unloads along the same curve, so it
-// dissipates nothing; pore_spring_stored_energy integrates it): what it adds is the micro-cracking
-// that bends concrete's curve before the peak, so that the strain at peak, ε_c1, can be fitted
-// (calibrate stage 6, opt-in and experimental: docs/calibration.md, "Strain at peak"). It acts on
-// intact springs and across closed cracks alike.
+// k_n,p·L·ε_p/k, then a plateau. What the curve adds is the micro-cracking that bends
+// concrete's curve before the peak, so that the strain at peak, ε_c1, can be fitted (calibrate
+// stage 6: docs/calibration.md, "Strain at peak").
+//
+// Crushing (physics version 6): the plateau is plastic. Compressed beyond the peak, the spring
+// shortens for good: a second history value per spring, the crush c ≥ 0 [m], grows so that the
+// strain measured from the shortened length, η = (−(D − L) − c)/(L·ε_p), never exceeds 1. Below
+// the peak the curve is elastic (non-linear): unloading retraces it, shifted by c, so a crushed
+// spring unloads at its initial tangent k_n,p from the plateau, as concrete does, and carries
+// nothing while −c < D − L < 0 (the crushed length has to be closed again before it bears load).
+// Each metre of crush dissipates the plateau force k_n,p·L·ε_p/k (pore_spring_crushing_work);
+// the spring stores only what the curve up to η holds (pore_spring_stored_energy). Tension and
+// eq. 6–7's criteria are measured from the rest length L as before; in the gap the spring
+// presses on nothing, so eq. 7's bound there is its cohesion alone. Crushing acts on intact
+// springs and across closed cracks alike. (Until version 5 the plateau was elastic: a spring gave
+// its plateau work back on unloading, and a crushed toe sprang back.)
 //
 // pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
 // friction bound: the force the integrator applies. pore_spring_fracture_work() is what a spring
-// has dissipated by cracking. The force pass and every output that reports a pore-spring force
+// has dissipated by cracking, pore_spring_crushing_work() by crushing. The force pass and every output that reports a pore-spring force
 // or energy call these (solver/simulation.cpp).
 #pragma once
 #include <algorithm>
@@ -53,6 +64,7 @@ struct PoreSpringResult {
   double shear;      // new tangential spring force [N]
   BondState state;   // state after this step
   double softening;  // ξ after this step (1 once cracked)
+  double crush;      // c after this step [m]: the spring's permanent shortening by crushing
 };
 
 // Onset stretch u₀ = (β − 1)·L and full-separation stretch u_f of a spring of rest length L;
@@ -60,22 +72,42 @@ struct PoreSpringResult {
 inline double onset_stretch(const PairParams& p, double rest) { return (p.beta - 1.0) * rest; }
 inline bool softens(const PairParams& p, double rest) { return p.softening_opening > onset_stretch(p, rest); }
 
-// Normal force of a compressed spring (stretch = D − L < 0; negative, pushing the discs apart):
-// linear, or Sargin's curve when p.compression_peak_strain > 0 (see the top of this file).
+// Normal force of a compressed spring (stretch = D − L < 0; negative, pushing the discs apart)
+// of crush c: linear, or Sargin's curve when p.compression_peak_strain > 0 (see the top of this
+// file), and the crush after it (it grows on the plateau). crushed_stretch() is the stretch the
+// curve sees, the part of the compression beyond the crushed length (≤ 0; 0 in the gap).
 inline double sargin(double k, double eta) { return (k * eta - eta * eta) / (1.0 + (k - 2.0) * eta); }
-inline double pore_spring_compression(const PairParams& p, double stretch, double rest) {
-  const double ep = p.compression_peak_strain;
-  if (!(ep > 0.0) || !(rest > 0.0)) return p.kn_pore * stretch;
+inline bool crushes(const PairParams& p, double rest) { return p.compression_peak_strain > 0.0 && rest > 0.0; }
+inline double crushed_stretch(double stretch, double crush) { return std::min(stretch + crush, 0.0); }
+struct Compression {
+  double normal;  // N (≤ 0)
+  double crush;   // c after it [m]
+};
+inline Compression pore_spring_compression(const PairParams& p, double stretch, double rest, double crush) {
+  if (!crushes(p, rest)) return {p.kn_pore * stretch, crush};
+  const double ep = p.compression_peak_strain, peak = rest * ep;
+  crush = std::max(crush, -stretch - peak);  // beyond the peak: the plateau shortens the spring
   const double k = p.compression_shape;
-  const double eta = std::min(-stretch / (rest * ep), 1.0);  // the plateau beyond the peak
-  return -p.kn_pore * rest * (ep / k) * sargin(k, eta);
+  const double eta = -crushed_stretch(stretch, crush) / peak;  // ≤ 1
+  return {-p.kn_pore * rest * (ep / k) * sargin(k, eta), crush};
 }
 
-// Work done compressing a spring from its rest length to stretch < 0: ∫|F| d|s|, in closed form
-// (Sargin's curve is Aη + B − B/(1 + aη) with a = k − 2, A = −1/a, B = (k·a + 1)/a²).
+// Force of the plateau, k_n,p·L·ε_p/k, and the work a spring has dissipated by crushing c metres
+// along it (0 for a linear spring, which never crushes).
+inline double pore_spring_crushing_force(const PairParams& p, double rest) {
+  return crushes(p, rest) ? p.kn_pore * rest * p.compression_peak_strain / p.compression_shape : 0.0;
+}
+inline double pore_spring_crushing_work(const PairParams& p, double rest, double crush) {
+  return pore_spring_crushing_force(p, rest) * crush;
+}
+
+// Work done compressing a spring along its curve from where it bears load to stretch < 0 (for a
+// crushed spring pass crushed_stretch()): ∫|F| d|s|, in closed form (Sargin's curve is
+// Aη + B − B/(1 + aη) with a = k − 2, A = −1/a, B = (k·a + 1)/a²). Beyond η = 1 it adds the
+// plateau's work, which pore_spring() turns into crush before anyone asks.
 inline double pore_spring_compression_energy(const PairParams& p, double stretch, double rest) {
   const double ep = p.compression_peak_strain;
-  if (!(ep > 0.0) || !(rest > 0.0)) return 0.5 * p.kn_pore * stretch * stretch;
+  if (!crushes(p, rest)) return 0.5 * p.kn_pore * stretch * stretch;
   const double k = p.compression_shape, a = k - 2.0;
   const double eta = -stretch / (rest * ep), x = std::min(eta, 1.0);
   double integral;  // ∫₀ˣ sargin(k, η) dη
@@ -91,31 +123,32 @@ inline double pore_spring_compression_energy(const PairParams& p, double stretch
 }
 
 // distance: D_ij(t); rest: L_ij; shear_increment: k_s,p·(tangential slip this step);
-// shear, state, softening: the spring's history. Pure function: no globals, easy to test alone.
+// shear, state, softening, crush: the spring's history. Pure function: no globals, easy to test alone.
 inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
-                                    double shear_increment, BondState state, double softening) {
+                                    double shear_increment, BondState state, double softening, double crush) {
   const double stretch = distance - rest;
   if (state != BondState::intact) {  // state 2: compression only, shear limited by friction
-    if (stretch >= 0.0) return {0.0, 0.0, state, 1.0};
-    const double normal = pore_spring_compression(p, stretch, rest);
-    return {normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-normal)), state, 1.0};
+    if (stretch >= 0.0) return {0.0, 0.0, state, 1.0, crush};
+    const Compression c = pore_spring_compression(p, stretch, rest, crush);
+    return {c.normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-c.normal)), state, 1.0, c.crush};
   }
   double fs = shear + shear_increment;
+  const Compression c = stretch < 0.0 ? pore_spring_compression(p, stretch, rest, crush) : Compression{p.kn_pore * stretch, crush};
   if (!softens(p, rest)) {  // the paper's one-step break
-    const double normal = stretch < 0.0 ? pore_spring_compression(p, stretch, rest) : p.kn_pore * stretch;
-    if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0};  // eq. 6
-    const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * (-normal));      // eq. 7
-    if (std::abs(fs) > tau_c) return {normal, std::copysign(tau_c, fs), BondState::cracked_shear, 1.0};
-    return {normal, fs, BondState::intact, 0.0};
+    const double normal = c.normal;
+    if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0, c.crush};  // eq. 6
+    const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * (-normal));                // eq. 7
+    if (std::abs(fs) > tau_c) return {normal, std::copysign(tau_c, fs), BondState::cracked_shear, 1.0, c.crush};
+    return {normal, fs, BondState::intact, 0.0, c.crush};
   }
   const double u0 = onset_stretch(p, rest), uf = p.softening_opening;
   double xi = softening;
   // Tension: eq. 6 is the onset; beyond the envelope the softening follows the stretch.
   if (stretch > u0 + xi * (uf - u0)) {
     xi = (stretch - u0) / (uf - u0);
-    if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0};
+    if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0, c.crush};
   }
-  double normal = stretch < 0.0 ? pore_spring_compression(p, stretch, rest) : p.kn_pore * stretch;
+  double normal = c.normal;
   if (xi > 0.0 && stretch > 0.0) normal *= u0 * (1.0 - xi) / (u0 + xi * (uf - u0));  // secant to the origin
   // Shear: eq. 7 with the cohesion that is left; the slip beyond it softens the spring.
   const double compression = -normal;  // eq. 7's F_n: tension lowers the bound
@@ -129,20 +162,22 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
     const double excess = p.ks_pore > 0.0 ? (std::abs(fs) - tau_c) / p.ks_pore : 0.0;
     xi = softening_slip > 0.0 ? xi + excess / softening_slip : 1.0;
     if (xi >= 1.0) {  // separated: a tension crack if it is open, a shear crack if it is closed
-      if (stretch > u0) return {0.0, 0.0, BondState::cracked_tension, 1.0};
-      return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0};
+      if (stretch > u0) return {0.0, 0.0, BondState::cracked_tension, 1.0, c.crush};
+      return {normal, std::copysign(std::max(0.0, p.pore_friction * compression), fs), BondState::cracked_shear, 1.0, c.crush};
     }
     tau_c = std::max(0.0, (1.0 - xi) * p.cohesion + p.pore_friction * compression);
     fs = std::copysign(tau_c, fs);
   }
-  return {normal, fs, BondState::intact, xi};
+  return {normal, fs, BondState::intact, xi, c.crush};
 }
 
-// Elastic energy a spring holds: in tension ½·F_n·(D − L) (secant, so exact on the softening
-// branch too), in compression the work along its compressive curve (pore_spring_compression_energy),
-// plus F_s²/(2·k_s,p).
-inline double pore_spring_stored_energy(const PairParams& p, double stretch, double rest, double normal, double shear) {
-  const double axial = stretch < 0.0 ? pore_spring_compression_energy(p, stretch, rest) : 0.5 * normal * stretch;
+// Elastic energy a spring of crush c holds: in tension ½·F_n·(D − L) (secant, so exact on the
+// softening branch too), in compression the work along its compressive curve from the crushed
+// length (pore_spring_compression_energy of crushed_stretch; 0 in the gap), plus F_s²/(2·k_s,p).
+inline double pore_spring_stored_energy(const PairParams& p, double stretch, double rest, double crush, double normal,
+                                        double shear) {
+  const double axial =
+      stretch < 0.0 ? pore_spring_compression_energy(p, crushed_stretch(stretch, crush), rest) : 0.5 * normal * stretch;
   return axial + (p.ks_pore > 0.0 ? 0.5 * shear * shear / p.ks_pore : 0.0);
 }
 
@@ -165,8 +200,8 @@ struct PoreSpringForce {
 
 // m: the pair's motion; mred: its reduced mass [kg] (0 without dashpots); h: Δt [s].
 inline PoreSpringForce pore_spring_force(const PairParams& p, const PairMotion& m, double mred, double h, double rest,
-                                         double shear, BondState state, double softening) {
-  const PoreSpringResult r = pore_spring(p, m.dist, rest, shear, p.ks_pore * m.vt * h, state, softening);
+                                         double shear, BondState state, double softening, double crush) {
+  const PoreSpringResult r = pore_spring(p, m.dist, rest, shear, p.ks_pore * m.vt * h, state, softening, crush);
   double fn = r.normal, fs = r.shear;
   if (p.dashpot_ratio > 0.0 && (r.state == BondState::intact || fn != 0.0)) {
     fn += dashpot(p.dashpot_ratio, mred, p.kn_pore, m.vn);

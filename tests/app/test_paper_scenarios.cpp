@@ -94,25 +94,26 @@ TEST(PaperScenarios, Fig4CompressionCracksParallelToLoadMostlyByTension) {
   const auto ends = s.bond_ends();
   for (const auto& e : ends) bonds_h += horizontal(e[0], e[1]);
   const double chance = bonds_h / static_cast<double>(ends.size());
-  // Measured 182 with the pore-springs' compressive curve (physics version 5: the specimen bends
-  // before it splits), 389 with linear springs, 498 with the paper's one-step break.
-  ASSERT_GT(s.cracks().size(), 150u);
+  // Measured 129 with crushing springs (physics version 6: a crushed spring no longer gives its
+  // plateau work back as it unloads, which had thrown more discs apart: 182 in version 5), 389
+  // with linear springs, 498 with the paper's one-step break.
+  ASSERT_GT(s.cracks().size(), 100u);
   int h = 0, tension = 0;
   for (const auto& c : s.cracks()) {
     h += horizontal(c.i, c.j);
     tension += c.cause == static_cast<uint8_t>(solver::BondState::cracked_tension);
   }
   const double n = static_cast<double>(s.cracks().size());
-  // Measured 0.670 (122 of 182) against 0.477. Were bonds broken regardless of direction, the
-  // share among ~180 cracks would scatter by sqrt(p(1 − p)/n) ≈ 0.037 about the chance level, so
-  // + 0.10 is 2.7 of those away from chance and still 0.09 below what the model gives.
+  // Measured 0.698 (90 of 129) against 0.477. Were bonds broken regardless of direction, the
+  // share among ~130 cracks would scatter by sqrt(p(1 − p)/n) ≈ 0.044 about the chance level, so
+  // + 0.10 is 2.3 of those away from chance and still 0.12 below what the model gives.
   EXPECT_GT(h / n, chance + 0.10) << h << " of " << n << " cracks nearer horizontal; bonds " << chance;
-  // "Most by tension": measured 0.79 with the compressive curve (143 of 182), 0.80 with linear
-  // softening springs (311 of 389; 0.962 with the paper's
-  // one-step break). Under compression, shear breaks would dominate if the shear criterion (eq. 7)
-  // gave way too early, or if a crack's cause were the branch of its last increment (0.003);
-  // 0.7 leaves 0.1 for changes of the mix.
-  EXPECT_GT(tension / n, 0.7) << tension << " of " << n;
+  // "Most by tension": measured 0.71 with crushing springs (92 of 129), 0.79 in version 5 (143 of
+  // 182), 0.80 with linear softening springs (311 of 389; 0.962 with the paper's one-step break).
+  // Under compression, shear breaks would dominate if the shear criterion (eq. 7) gave way too
+  // early, or if a crack's cause were the branch of its last increment (0.003); 0.6 is "most"
+  // by 2.5 of the share's scatter (0.04 at n = 129) and 2.8 of them below the measured 0.71.
+  EXPECT_GT(tension / n, 0.6) << tension << " of " << n;
 }
 
 // Fig. 4 is the material's own test: its specimen (100 × 200 mm, 5–10 mm, seed 1) is one of the

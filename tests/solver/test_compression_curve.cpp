@@ -2,7 +2,8 @@
 // curve"), watched in the motion the integrator produces: a pair pushed together at a constant
 // speed follows Sargin's curve (EC2 eq. 3.14 written for one spring) to its peak and the
 // plateau after it; two discs thrown at each other turn where the work of that curve has taken
-// their kinetic energy, and the strain energy the run reports is that work. The expected values
+// their kinetic energy, the plateau's part of it is crushing work, and they fly apart with what
+// the curve stores up to its peak. The expected values
 // are written here from EC2's formula, σ/f = (k·η − η²)/(1 + (k − 2)·η), not by calling the law.
 #include <gtest/gtest.h>
 
@@ -76,20 +77,29 @@ TEST(CompressionCurve, PushedPairFollowsSarginsCurveToThePlateau) {
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(at_peak / peak, 1.0, 1e-6);
   EXPECT_EQ(sim.cracks().size(), 0u);
+  // On the plateau the spring holds the work to the peak and has dissipated the rest as crushing.
+  const double s_end = L - (sim.discs().kin[1].x - sim.discs().kin[0].x);
+  const solver::Observables o = sim.observe();
+  EXPECT_NEAR(o.strain_energy / ec2_work(kn, L, ep, k, L * ep), 1.0, 1e-6);
+  EXPECT_NEAR(o.crushing_work / (peak * (s_end - L * ep)), 1.0, 1e-9);
 }
 
-// Two free discs thrown at each other at v0 on one curved spring (no dashpot, no damping): they
-// turn where the curve's work equals ½·m_red·v0² (into the plateau here), the strain energy the
-// run reports there is that work, and they fly apart at v0 again (the curve is elastic). A law
-// whose stored energy were ½·F·s (the secant) would report 10–20% less at the turn.
-TEST(CompressionCurve, ThrownDiscsTurnWhereTheCurvesWorkTookTheirEnergy) {
+// Two free discs thrown at each other at v0 on one curved spring (no dashpot, no damping), with
+// 1.3× the curve's work to its peak: they turn where the curve's work, plateau included, equals
+// ½·m_red·v0². The plateau is plastic (crushing, physics version 6): at the turn the spring holds
+// only the work to the peak, w_p, the rest, e0 − w_p, is crushing work, and kinetic + strain +
+// crushing energy stays e0 at every step. Unloading retraces the curve shifted by the crush
+// c = s_max − L·ε_p (so a crushed spring unloads at its initial tangent), the force is 0 once the
+// discs are closer than the crushed length, and they fly apart at v0·√(w_p/e0), not v0 (which an
+// elastic plateau, physics version 5, gives back).
+TEST(CompressionCurve, ThrownDiscsCrushTheSpringAndFlyApartWithTheCurvesElasticEnergyOnly) {
   const double r = 0.005, kn = 1e7, ep = 1e-3, k = 2.0;
   for (const double shape : {1.5, k, 3.0}) {  // the closed form's three cases: k − 2 < 0, = 0, > 0
     solver::Material mat = curved_material(kn, ep, shape);
     mat.alpha = 1.2;
     solver::Model model = fixtures::two_discs(r, 2.2 * r, mat, mat, true);
     const double m = mat.density * std::acos(-1.0) * r * r * 0.1, mred = 0.5 * m;
-    const double L = 2.2 * r;
+    const double L = 2.2 * r, peak = kn * L * ep / shape;
     const double w_peak = ec2_work(kn, L, ep, shape, L * ep);
     const double v0 = std::sqrt(2.0 * 1.3 * w_peak / mred);  // 1.3× the work to the peak: into the plateau
     model.settings.dt = 2e-3 / std::sqrt(kn / mred);
@@ -97,22 +107,39 @@ TEST(CompressionCurve, ThrownDiscsTurnWhereTheCurvesWorkTookTheirEnergy) {
     auto& d = const_cast<solver::Discs&>(sim.discs());
     d.kin[0].vx = 0.5 * v0;
     d.kin[1].vx = -0.5 * v0;
-    double smax = 0.0, strain_at_turn = 0.0;
-    bool turned = false;
+    const double e0 = 0.5 * mred * v0 * v0;
+    double smax = 0.0, strain_at_turn = 0.0, crushing_at_turn = 0.0, worst_balance = 0.0, worst_unload = 0.0;
+    bool turned = false, unloading = false;
+    int gap_steps = 0;
     while (sim.steps() < 200000) {
       ASSERT_TRUE(sim.step());
       const double s = L - (d.kin[1].x - d.kin[0].x);
+      const solver::Observables o = sim.observe();
+      worst_balance = std::max(worst_balance, std::abs(o.kinetic_energy + o.strain_energy + o.crushing_work - e0) / e0);
       if (s > smax) {
         smax = s;
-        strain_at_turn = sim.observe().strain_energy;
+        strain_at_turn = o.strain_energy;
+        crushing_at_turn = o.crushing_work;
+      } else {
+        unloading = true;
+      }
+      if (unloading && s > 0.0) {  // on the way back: the curve from the crushed length, or nothing
+        const double c = smax - L * ep, f = -bond_force(sim);
+        const double expected = s > c ? peak * ec2_shape(shape, (s - c) / (L * ep)) : 0.0;
+        worst_unload = std::max(worst_unload, std::abs(f - expected) / peak);
+        gap_steps += s < c;
       }
       if (d.kin[1].vx - d.kin[0].vx > 0.0 && s < 0.0) { turned = true; break; }
     }
     ASSERT_TRUE(turned) << "k " << shape;
-    const double e0 = 0.5 * mred * v0 * v0;
     EXPECT_NEAR(ec2_work(kn, L, ep, shape, smax) / e0, 1.0, 2e-3) << "k " << shape;  // one step moves s by ~1e-3·smax
-    EXPECT_NEAR(strain_at_turn / e0, 1.0, 2e-3) << "k " << shape;
-    EXPECT_NEAR((d.kin[1].vx - d.kin[0].vx) / v0, 1.0, 1e-3) << "k " << shape;
+    EXPECT_NEAR(strain_at_turn / w_peak, 1.0, 2e-3) << "k " << shape;
+    EXPECT_NEAR(crushing_at_turn / (e0 - w_peak), 1.0, 1e-2) << "k " << shape;  // 0.3·e0: the 2e-3 above, ×3.3
+    EXPECT_NEAR(sim.observe().crushing_work, peak * (smax - L * ep), 1e-12 * e0) << "k " << shape;
+    EXPECT_LT(worst_balance, 2e-3) << "k " << shape;
+    EXPECT_LT(worst_unload, 1e-9) << "k " << shape;
+    EXPECT_GT(gap_steps, 10) << "k " << shape;  // the discs crossed the crushed length's gap
+    EXPECT_NEAR((d.kin[1].vx - d.kin[0].vx) / v0, std::sqrt(w_peak / e0), 1e-3) << "k " << shape;
   }
 }
 
@@ -133,5 +160,5 @@ TEST(CompressionCurve, StoredEnergyIsTheIntegralOfTheForce) {
   }
   p.compression_peak_strain = 0.0;  // linear: ½·k·s²
   EXPECT_DOUBLE_EQ(solver::laws::pore_spring_compression_energy(p, -1e-5, L), 0.5 * 1e7 * 1e-10);
-  EXPECT_DOUBLE_EQ(solver::laws::pore_spring_compression(p, -1e-5, L), -1e7 * 1e-5);
+  EXPECT_DOUBLE_EQ(solver::laws::pore_spring_compression(p, -1e-5, L, 0.0).normal, -1e7 * 1e-5);
 }

@@ -74,9 +74,9 @@ TEST(PoreSpring, ShearLimitGrowsWithCompression) {
   solver::PairParams p{};
   p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 10.0; p.pore_friction = 0.5;
   // Compressed by 1e-6 m: F_n = 10 N, τ_c = 10 + 0.5·10 = 15 N.
-  const auto below = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 14.9, 0.0, solver::BondState::intact, 0.0);
+  const auto below = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 14.9, 0.0, solver::BondState::intact, 0.0, 0.0);
   EXPECT_EQ(below.state, solver::BondState::intact);
-  const auto above = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 15.1, 0.0, solver::BondState::intact, 0.0);
+  const auto above = solver::laws::pore_spring(p, 0.01 - 1e-6, 0.01, 15.1, 0.0, solver::BondState::intact, 0.0, 0.0);
   EXPECT_EQ(above.state, solver::BondState::cracked_shear);
   EXPECT_NEAR(above.shear, 15.0, 1e-9);
 }
@@ -86,13 +86,13 @@ TEST(PoreSpring, CrackedCarriesCompressionNotTension) {
   p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 10.0; p.pore_friction = 0.5;
   const double L = 0.01;
   for (auto state : {solver::BondState::cracked_tension, solver::BondState::cracked_shear}) {
-    const auto pulled = solver::laws::pore_spring(p, L + 1e-6, L, 5.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0);
+    const auto pulled = solver::laws::pore_spring(p, L + 1e-6, L, 5.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0, 0.0);
     EXPECT_EQ(pulled.normal, 0.0);
     EXPECT_EQ(pulled.shear, 0.0);
-    const auto pushed = solver::laws::pore_spring(p, L - 1e-6, L, 5.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0);
+    const auto pushed = solver::laws::pore_spring(p, L - 1e-6, L, 5.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0, 0.0);
     EXPECT_NEAR(pushed.normal, -10.0, 1e-9);      // k·δ = 1e7 · 1e-6, compression
     EXPECT_NEAR(pushed.shear, 0.5 * 10.0, 1e-9);  // friction limit μ·F_n, not 5 + 1
-    const auto small = solver::laws::pore_spring(p, L - 1e-6, L, 3.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0);
+    const auto small = solver::laws::pore_spring(p, L - 1e-6, L, 3.0, 1.0, state, state == solver::BondState::intact ? 0.0 : 1.0, 0.0);
     EXPECT_NEAR(small.shear, 4.0, 1e-12);         // below the limit it stays elastic
     EXPECT_EQ(pushed.state, state);               // a crack never heals
   }
@@ -179,9 +179,9 @@ TEST(PoreSpring, CrackedSpringTransmitsAtMostItsFrictionDashpotIncluded) {
   p.kn_pore = 1e7; p.ks_pore = 1e6; p.beta = 1.01; p.cohesion = 1e9; p.pore_friction = 0.5; p.dashpot_ratio = 0.5;
   const double L = 0.01, mred = 0.01, h = 1e-6;
   const solver::laws::PairMotion sliding{L - 1e-6, 1.0, 0.0, 0.0, 1.0};  // compressed by 1 µm, v_t = 1 m/s
-  const auto cracked = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::cracked_shear, 1.0);
+  const auto cracked = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::cracked_shear, 1.0, 0.0);
   EXPECT_NEAR(cracked.normal, -10.0, 1e-9);           // k·δ; no normal dashpot at v_n = 0
   EXPECT_NEAR(cracked.shear, 0.5 * 10.0, 1e-9);       // μ·F_n, though k_s·v_t·h + dashpot ≈ 101 N
-  const auto intact = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::intact, 0.0);
+  const auto intact = solver::laws::pore_spring_force(p, sliding, mred, h, L, 0.0, solver::BondState::intact, 0.0, 0.0);
   EXPECT_NEAR(intact.shear, 1e6 * 1.0 * h + 2.0 * 0.5 * std::sqrt(mred * 1e6) * 1.0, 1e-9);
 }

@@ -120,7 +120,7 @@ TEST(Softening, UnloadsAlongTheSecantAndTakesCompressionAtFullStiffness) {
   const double L = 0.01, u0 = 1e-6;
   p.softening_opening = 11e-6;  // ξ = (u − u₀)/(u_f − u₀): u = 6e-6 gives ξ = 0.5
   const auto at = [&](double u, double xi) {
-    return solver::laws::pore_spring(p, L + u, L, 0.0, 0.0, solver::BondState::intact, xi);
+    return solver::laws::pore_spring(p, L + u, L, 0.0, 0.0, solver::BondState::intact, xi, 0.0);
   };
   const auto half = at(6e-6, 0.0);
   EXPECT_NEAR(half.softening, 0.5, 1e-9);
@@ -133,7 +133,7 @@ TEST(Softening, UnloadsAlongTheSecantAndTakesCompressionAtFullStiffness) {
   EXPECT_EQ(pushed.state, solver::BondState::intact);
   // The cohesion left is (1 − ξ)·C: a shear force of 0.6·C at ξ = 0.5 and no normal force slips.
   p.cohesion = 10.0;
-  const auto sheared = solver::laws::pore_spring(p, L, L, 6.0, 0.0, solver::BondState::intact, 0.5);
+  const auto sheared = solver::laws::pore_spring(p, L, L, 6.0, 0.0, solver::BondState::intact, 0.5, 0.0);
   EXPECT_GT(sheared.softening, 0.5);
   EXPECT_LT(std::abs(sheared.shear), 5.0 + 1e-12);
 }
@@ -174,7 +174,7 @@ TEST(Softening, SpringTooLongForItsFractureEnergyBreaksInOneStep) {
   const double L = 0.01;
   p.softening_opening = 0.9 * (p.beta - 1.0) * L;
   EXPECT_FALSE(solver::laws::softens(p, L));
-  const auto r = solver::laws::pore_spring(p, L * (p.beta + 1e-9), L, 0.0, 0.0, solver::BondState::intact, 0.0);
+  const auto r = solver::laws::pore_spring(p, L * (p.beta + 1e-9), L, 0.0, 0.0, solver::BondState::intact, 0.0, 0.0);
   EXPECT_EQ(r.state, solver::BondState::cracked_tension);
   EXPECT_EQ(r.normal, 0.0);
   EXPECT_TRUE(solver::laws::softens(p, 0.5 * L));  // half as long: it softens
