@@ -9,8 +9,8 @@
 //             (calibrate::measure_fracture_energy) on --seeds seeds: f'c, f_t, E, ε_c1, G_f.
 //   pier:     scenarios/rc-pier-elcentro.yaml with its packing diameter set to 100, 50, 25 mm, the
 //             first --duration seconds of its record: peak base shear, peak top drift, energy
-//             dissipated by cracking (/series/fracture_work at the end), cracks and the damage
-//             state (reports::summarize).
+//             dissipated by cracking and by crushing (/series/fracture_work and crushing_work at
+//             the end), cracks and the damage state (reports::summarize).
 //
 //   mdem_bench_resolution [--part specimen|pier|both] [--seeds N] [--threads N] [--duration S]
 //                         [--mix FILE --material FILE] [--scenario FILE] [--sizes 100,50,25]
@@ -74,7 +74,7 @@ void specimen_rows(const std::string& mix_path, const std::string& material_path
     const calibrate::Evaluation ev = calibrate::evaluate(specimens, m, mix, options);
     const calibrate::FractureEnergy fe = calibrate::measure_fracture_energy(specimens, m, mix, options);
     const calibrate::Measured& r = ev.measured;
-    std::printf("specimen,%.4g,%lld,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,,,,,,%.1f\n", d * 1e3,
+    std::printf("specimen,%.4g,%lld,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,,,,,,,,%.1f\n", d * 1e3,
                 static_cast<long long>(discs / static_cast<int64_t>(specimens.size())), seeds,
                 r.compressive_strength.mean / 1e6, r.tensile_strength.mean / 1e6, r.youngs_modulus.mean / 1e9,
                 r.strain_at_peak.mean * 1e3, fe.energy.mean, fe.energy.std, fe.reached, seconds_since(t0));
@@ -123,8 +123,8 @@ void pier_rows(const std::string& scenario, const std::vector<double>& sizes_mm,
     reports::generate_report({h5.string()}, report.string(), ro);
     const nlohmann::json s = nlohmann::json::parse(std::ifstream(report / "summary.json"));
     auto number = [&](const char* key) { return s[key].is_number() ? s[key].get<double>() : 0.0; };
-    std::printf("pier,%g,%lld,,,,,,,,,%.4g,%.4g,%.4g,%lld,%s,%d,%.1f\n", size, s["particles"].get<long long>(),
-                number("peak_base_shear") / 1e3, number("max_drift") * 100.0, number("fracture_work"),
+    std::printf("pier,%g,%lld,,,,,,,,,%.4g,%.4g,%.4g,%.4g,%lld,%s,%d,%.1f\n", size, s["particles"].get<long long>(),
+                number("peak_base_shear") / 1e3, number("max_drift") * 100.0, number("fracture_work"), number("crushing_work"),
                 s["cracks"]["total"].get<long long>(), s["damage_state"].get<std::string>().c_str(), status,
                 seconds_since(t0));
     std::fflush(stdout);
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
   }
   fs::create_directories(out_dir);
   std::printf("part,size_mm,discs,seeds,fc_MPa,ft_MPa,E_GPa,strain_at_peak_permil,Gf_J_m2,Gf_std,Gf_seeds,"
-              "peak_base_shear_kN,peak_drift_pct,fracture_work_J,cracks,damage_state,exit,wall_s\n");
+              "peak_base_shear_kN,peak_drift_pct,fracture_work_J,crushing_work_J,cracks,damage_state,exit,wall_s\n");
   try {
     if (part == "specimen" || part == "both") specimen_rows(mix, material, seeds, threads, gravel);
     if (part == "pier" || part == "both") pier_rows(scenario, sizes, duration, threads, out_dir);

@@ -399,12 +399,12 @@ void Simulation::Impl::force_pass(int thread, int team, bool second_half_kick, i
         double fn = 0.0, fs = 0.0;
         if (bond >= 0) {
           const auto state = static_cast<BondState>(b.state[bond]);
+          const double crush = p.compression_peak_strain > 0.0 ? b.crush[bond] : 0.0;  // linear springs never crush
           const laws::PoreSpringForce r =
-              laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state, b.softening[bond],
-                                      b.crush[bond]);
+              laws::pore_spring_force(p, m, mred, h, b.rest_length[bond], b.shear_force[bond], state, b.softening[bond], crush);
           b.shear_force[bond] = r.spring.shear;
           if (r.spring.softening != b.softening[bond]) b.softening[bond] = r.spring.softening;
-          if (r.spring.crush != b.crush[bond]) b.crush[bond] = r.spring.crush;
+          if (r.spring.crush != crush) b.crush[bond] = r.spring.crush;
           if (r.spring.state != state) {
             b.state[bond] = static_cast<uint8_t>(r.spring.state);
             const auto slot = static_cast<std::size_t>(break_count.fetch_add(1, std::memory_order_relaxed) - broken_before);

@@ -124,7 +124,9 @@ inline double pore_spring_compression_energy(const PairParams& p, double stretch
 
 // distance: D_ij(t); rest: L_ij; shear_increment: k_s,p·(tangential slip this step);
 // shear, state, softening, crush: the spring's history. Pure function: no globals, easy to test alone.
-inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
+// Kept out of line, as gcc 12 chose before crushing: inlined into the force pass it made the pier
+// ~10% slower per step (the wall 2% faster), measured side by side on one core (session 12).
+[[gnu::noinline]] inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
                                     double shear_increment, BondState state, double softening, double crush) {
   const double stretch = distance - rest;
   if (state != BondState::intact) {  // state 2: compression only, shear limited by friction
@@ -133,10 +135,10 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
     return {c.normal, coulomb_clip(shear + shear_increment, p.pore_friction * (-c.normal)), state, 1.0, c.crush};
   }
   double fs = shear + shear_increment;
-  const Compression c = stretch < 0.0 ? pore_spring_compression(p, stretch, rest, crush) : Compression{p.kn_pore * stretch, crush};
   if (!softens(p, rest)) {  // the paper's one-step break
+    if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0, crush};  // eq. 6
+    const Compression c = stretch < 0.0 ? pore_spring_compression(p, stretch, rest, crush) : Compression{p.kn_pore * stretch, crush};
     const double normal = c.normal;
-    if (distance > p.beta * rest) return {0.0, 0.0, BondState::cracked_tension, 1.0, c.crush};  // eq. 6
     const double tau_c = std::max(0.0, p.cohesion + p.pore_friction * (-normal));                // eq. 7
     if (std::abs(fs) > tau_c) return {normal, std::copysign(tau_c, fs), BondState::cracked_shear, 1.0, c.crush};
     return {normal, fs, BondState::intact, 0.0, c.crush};
@@ -146,8 +148,9 @@ inline PoreSpringResult pore_spring(const PairParams& p, double distance, double
   // Tension: eq. 6 is the onset; beyond the envelope the softening follows the stretch.
   if (stretch > u0 + xi * (uf - u0)) {
     xi = (stretch - u0) / (uf - u0);
-    if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0, c.crush};
+    if (xi >= 1.0) return {0.0, 0.0, BondState::cracked_tension, 1.0, crush};
   }
+  const Compression c = stretch < 0.0 ? pore_spring_compression(p, stretch, rest, crush) : Compression{p.kn_pore * stretch, crush};
   double normal = c.normal;
   if (xi > 0.0 && stretch > 0.0) normal *= u0 * (1.0 - xi) / (u0 + xi * (uf - u0));  // secant to the origin
   // Shear: eq. 7 with the cohesion that is left; the slip beyond it softens the spring.
