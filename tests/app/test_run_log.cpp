@@ -23,9 +23,10 @@ int count_progress_lines(const std::string& text) {
 using test::read_text;
 
 int run(const test::ScratchDir& dir, const std::string& args) {
-  // Fig. 7's wall for 12 ms on one thread: 2–3 s of step loop on the 2-core machine, quiet.
+  // Fig. 7's wall for 50 ms on one thread: 3.5 s of step loop on the 2-core machine, quiet (12 ms
+  // took 0.9 s there in session 12, under the 1 s between progress lines, and the tests failed).
   const std::string scenario = std::string(MDEM_SOURCE_DIR) + "/scenarios/paper/fig7-wall-random-sine.yaml";
-  return test::run_cli(dir, "run " + scenario + " --duration 0.012 --threads 1 -o " + (dir / "run.h5").string() + " " + args)
+  return test::run_cli(dir, "run " + scenario + " --duration 0.05 --threads 1 -o " + (dir / "run.h5").string() + " " + args)
       .status;
 }
 
