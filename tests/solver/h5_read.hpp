@@ -40,7 +40,7 @@ inline const std::vector<std::string> kContractDatasets = {
     "/frames/rotation", "/frames/bond_state", "/frames/bond_normal_force", "/frames/contact_offset",
     "/frames/contact_i", "/frames/contact_j", "/frames/contact_normal_force", "/series/time",
     "/series/ground_acceleration", "/series/ground_displacement", "/series/base_shear",
-    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/cracks_tension",
+    "/series/top_displacement", "/series/kinetic_energy", "/series/strain_energy", "/series/fracture_work", "/series/crushing_work", "/series/cracks_tension",
     "/series/cracks_shear", "/series/platen_force", "/series/platen_displacement", "/series/lateral_strain",
     "/series/division_cracks_tension", "/series/division_cracks_shear", "/cracks/time", "/cracks/bond",
     "/cracks/cause", "/cracks/x", "/cracks/z"};

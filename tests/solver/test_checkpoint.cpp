@@ -3,8 +3,11 @@
 // checkpoints and changed inputs are refused; the watchdog stops a run forced unstable.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 
 #include "h5_read.hpp"
@@ -317,4 +320,68 @@ TEST(Checkpoint, DiscThatFallsOffTheModelIsFrozenAndStaysSoAcrossAResume) {
     ASSERT_TRUE(x.exists && y.exists) << name;
     EXPECT_TRUE(x.bytes == y.bytes) << name << " differs from the uninterrupted run";
   }
+}
+
+// A pore-spring crushed before the checkpoint unloads after it from its crushed length: the crush
+// (Bonds::crush) is part of the checkpoint. Two discs thrown together on one curved spring
+// (tests/solver/test_compression_curve.cpp) are stopped after the spring has crushed and before
+// they part; resumed, they write what the uninterrupted run writes, byte for byte. A resume that
+// lost the crush would unload along the curve from the rest length (the plateau given back) and
+// send them apart faster.
+TEST(Checkpoint, SpringCrushedBeforeTheCheckpointUnloadsFromItsCrushedLengthAfterIt) {
+  const double r = 0.005, kn = 1e7, ep = 1e-3, shape = 1.5;
+  const auto thrown = [&] {
+    solver::Material mat = fixtures::stiff_material(kn, 0.0);
+    mat.kn_contact = 0.0;
+    mat.ks_contact = 0.0;
+    mat.compression_peak_strain = ep;
+    mat.compression_shape = shape;
+    mat.alpha = 1.2;
+    solver::Model model = fixtures::two_discs(r, 2.2 * r, mat, mat, true);
+    model.loads.gravity = 0.0;
+    const double m = mat.density * std::acos(-1.0) * r * r * 0.1;
+    model.settings.dt = 2e-3 / std::sqrt(kn / (0.5 * m));
+    model.settings.duration = 3000 * model.settings.dt;
+    model.name = "thrown discs";
+    model.scenario_text = "name: thrown discs\n";
+    auto sim = std::make_unique<solver::Simulation>(std::move(model));
+    const double L = 2.2 * r, peak = kn * L * ep / shape;
+    const double v0 = std::sqrt(2.0 * 1.3 * 0.6 * peak * L * ep / (0.5 * m));  // past the peak: w_peak ≈ 0.6·peak·L·ε_p
+    auto& d = const_cast<solver::Discs&>(sim->discs());
+    d.kin[0].vx = 0.5 * v0;
+    d.kin[1].vx = -0.5 * v0;
+    return sim;
+  };
+  const int64_t stop = 1100;
+  {  // at the stop the spring has crushed and the discs are still pressing on it
+    auto sim = thrown();
+    while (sim->steps() < stop) ASSERT_TRUE(sim->step());
+    ASSERT_GT(sim->bonds().crush[0], 0.0);
+    const double s = sim->bonds().rest_length[0] - (sim->discs().kin[1].x - sim->discs().kin[0].x);
+    ASSERT_GT(s, sim->bonds().crush[0]) << "still on the curve";
+    ASSERT_GT(sim->discs().kin[1].vx - sim->discs().kin[0].vx, 0.0) << "unloading";
+  }
+  const std::string whole = temp_path("crush-whole.h5"), parts = temp_path("crush-parts.h5");
+  remove_run(whole);
+  remove_run(parts);
+  const auto go = [&](const std::string& path, bool resume, int64_t stop_at) {
+    auto sim = thrown();
+    solver::RunOptions opt = options(path);
+    opt.frames_every = 100 * sim->dt();
+    opt.series_every = 10 * sim->dt();
+    opt.stop_at_step = stop_at;
+    if (resume) opt.resume_from = solver::find_resume_point(path).source;
+    return solver::run(*sim, opt);
+  };
+  EXPECT_EQ(go(whole, false, 0).status, "finished");
+  EXPECT_EQ(go(parts, false, stop).status, "interrupted");
+  EXPECT_EQ(go(parts, true, 0).status, "finished");
+  expect_same_datasets(whole, parts);
+  // The run did crush: its crushing work ends above zero (and the same in both, compared above).
+  const auto crushing = fixtures::read_dataset(whole, "/series/crushing_work");
+  ASSERT_TRUE(crushing.exists);
+  ASSERT_GE(crushing.bytes.size(), sizeof(double));
+  double last = 0.0;
+  std::memcpy(&last, crushing.bytes.data() + crushing.bytes.size() - sizeof(double), sizeof(double));
+  EXPECT_GT(last, 0.0);
 }
