@@ -45,8 +45,8 @@
 //
 // pore_spring() is the spring and its criteria; pore_spring_force() adds the dashpots and their
 // friction bound: the force the integrator applies. pore_spring_fracture_work() is what a spring
-// has dissipated by cracking, pore_spring_crushing_work() by crushing. The force pass and every output that reports a pore-spring force
-// or energy call these (solver/simulation.cpp).
+// has dissipated by cracking, pore_spring_crushing_work() by crushing. The force pass and every
+// output that reports a pore-spring force or energy call these (solver/simulation.cpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -126,8 +126,9 @@ inline double pore_spring_compression_energy(const PairParams& p, double stretch
 // shear, state, softening, crush: the spring's history. Pure function: no globals, easy to test alone.
 // Kept out of line, as gcc 12 chose before crushing: inlined into the force pass it made the pier
 // ~10% slower per step (the wall 2% faster), measured side by side on one core (session 12).
-[[gnu::noinline]] inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest, double shear,
-                                    double shear_increment, BondState state, double softening, double crush) {
+[[gnu::noinline]] inline PoreSpringResult pore_spring(const PairParams& p, double distance, double rest,
+                                                      double shear, double shear_increment, BondState state,
+                                                      double softening, double crush) {
   const double stretch = distance - rest;
   if (state != BondState::intact) {  // state 2: compression only, shear limited by friction
     if (stretch >= 0.0) return {0.0, 0.0, state, 1.0, crush};
