@@ -34,7 +34,8 @@
 // shortens for good: a second history value per spring, the crush c ≥ 0 [m], grows so that the
 // strain measured from the shortened length, η = (−(D − L) − c)/(L·ε_p), never exceeds 1. Below
 // the peak the curve is elastic (non-linear): unloading retraces it, shifted by c, so a crushed
-// spring unloads at its initial tangent k_n,p from the plateau, as concrete does, and carries
+// spring unloads at its initial tangent k_n,p from the plateau (concrete's unloading stiffness
+// degrades with its plastic strain, Karsan & Jirsa 1969: not modelled), and carries
 // nothing while −c < D − L < 0 (the crushed length has to be closed again before it bears load).
 // Each metre of crush dissipates the plateau force k_n,p·L·ε_p/k (pore_spring_crushing_work);
 // the spring stores only what the curve up to η holds (pore_spring_stored_energy). Tension and
