@@ -85,6 +85,8 @@ Expected expected_for(const test::RunData& r, const std::string& file, const std
   double vmax = 0;
   for (double v : r.series.at("base_shear")) vmax = std::max(vmax, std::abs(v));
   n[prefix + "peak_base_shear"] = vmax;
+  for (const char* name : {"fracture_work", "crushing_work"})  // the last sample; null without the series
+    if (r.series.count(name)) n[prefix + name] = r.series.at(name).back();
 
   const std::string by_index = state_of((nt + ns) / static_cast<double>(M), index_bounds);
   const std::string by_drift = state_of(peak / H, drift_bounds);
@@ -140,6 +142,10 @@ TEST(Summary, EveryNumberMatchesTheRunFile) {
   const fs::path dir = test::temp_dir("summary");
   test::RunData data = test::wall_run(12, 8, 11, 40);
   data.lost_discs = {"disc 3 (wall) left the model's bounds at t = 0.5 s and was frozen at (0, -40) m"};
+  for (double t : data.series_time) {  // energies dissipated so far: they only grow
+    data.series["fracture_work"].push_back(3.0 * t);
+    data.series["crushing_work"].push_back(10.0 * t * t + 0.25);
+  }
   const std::string run = (dir / "run.h5").string();
   test::write_run(run, data);
   ReportOptions opt;
@@ -196,6 +202,8 @@ TEST(Summary, NoTopDisplacementGivesNullDrift) {
   EXPECT_TRUE(j.nulls.count("residual_drift"));
   EXPECT_TRUE(j.nulls.count("peak_base_shear"));
   EXPECT_TRUE(j.nulls.count("damage_state_by_drift"));
+  EXPECT_TRUE(j.nulls.count("fracture_work"));  // run files from before these series
+  EXPECT_TRUE(j.nulls.count("crushing_work"));
 }
 
 }  // namespace
